@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.22)
+project(motionbench LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+find_program(CCACHE ccache)
+if(CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE})
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Where the assets live at run time; overridable with the MB_ASSETS environment variable.
+set(MB_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# Bullet in double precision (Debian ships both; the -float64 libraries match BT_USE_DOUBLE_PRECISION).
+find_path(BULLET_INCLUDE btBulletDynamicsCommon.h PATH_SUFFIXES bullet REQUIRED)
+foreach(lib LinearMath BulletCollision BulletDynamics)
+  find_library(BULLET_${lib} NAMES ${lib}-float64 REQUIRED)
+  list(APPEND BULLET64_LIBS ${BULLET_${lib}})
+endforeach()
+add_library(bullet64 INTERFACE)
+target_include_directories(bullet64 SYSTEM INTERFACE ${BULLET_INCLUDE})
+target_compile_definitions(bullet64 INTERFACE BT_USE_DOUBLE_PRECISION)
+target_link_libraries(bullet64 INTERFACE ${BULLET_BulletDynamics} ${BULLET_BulletCollision} ${BULLET_LinearMath})
+
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(envs)
+add_subdirectory(bench)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

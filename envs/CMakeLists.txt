@@ -1,0 +1,5 @@
+add_subdirectory(physics)
+add_subdirectory(robots)
+add_subdirectory(controllers)
+add_subdirectory(renderer)
+add_subdirectory(tasks)

@@ -1,0 +1,113 @@
+#pragma once
+// The Gymnasium-like interface every task offers, and the episode loop they share.
+// A task composes a scene from parts (robot, objects), keeps references to them, samples its
+// initial state from a seed, checks success, and scripts an expert over privileged state.
+
+#include "envs/physics/world.h"
+#include "envs/renderer/camera.h"
+#include "envs/renderer/renderer.h"
+#include "envs/renderer/view.h"
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace mb {
+
+/// Fixed facts of a task (from shared/spec/tasks.md).
+struct TaskInfo {
+  std::string id;                    ///< "suite/name"
+  std::string suite;                 ///< metaworld, robosuite or kitchen
+  std::string robot;                 ///< robot name(s), e.g. "sawyer"
+  std::vector<std::string> cameras;  ///< cameras rendered into observations
+  int horizon = 0;                   ///< episode length in env steps
+  int action_repeat = 1;             ///< env steps per policy step
+  int action_dim = 0;
+  int success_steps = 0;             ///< the episode succeeds once the predicate held on more than this many policy steps
+  double env_step_seconds = 0;       ///< simulated time of one env step (s)
+};
+
+/// What the policy sees after reset or a step.
+struct Observation {
+  std::map<std::string, cv::Mat> images;  ///< per camera: RGB (CV_8UC3) in the task's view; empty if rendering is off
+  Eigen::VectorXd proprio;                ///< robot state: end-effector position (m, world), gripper opening (m), joint positions (rad)
+  Eigen::VectorXd object_state;           ///< privileged task state (positions in m, world frame; joint values)
+};
+
+struct StepResult {
+  Observation observation;
+  double reward = 0;
+  bool success = false;      ///< the task's predicate holds now
+  bool terminated = false;   ///< the episode succeeded (episode success rule)
+  bool truncated = false;    ///< the horizon was reached
+  std::map<std::string, double> info;
+};
+
+class Task {
+ public:
+  virtual ~Task();
+  const TaskInfo& info() const { return info_; }
+
+  /// Rendering options for observations; `enabled = false` skips rendering altogether.
+  void setRenderOptions(const RenderOptions& options, bool enabled = true);
+  const RenderOptions& renderOptions() const { return render_options_; }
+
+  /// Starts an episode: restores the initial state, samples object and goal placement from `seed`.
+  Observation reset(uint64_t seed);
+  /// Applies `action` (size info().action_dim, entries in [-1, 1]) for action_repeat env steps.
+  /// Throws std::invalid_argument for a wrong size or a non-finite entry.
+  StepResult step(const Eigen::VectorXd& action);
+  /// The scripted expert's action for the current state (privileged information).
+  virtual Eigen::VectorXd expertAction() = 0;
+
+  /// Policy steps of an episode: ceil(horizon / action_repeat).
+  int maxPolicySteps() const { return (info_.horizon + info_.action_repeat - 1) / info_.action_repeat; }
+  /// Whether the episode succeeded so far (episode success rule).
+  bool episodeSuccess() const { return success_count_ > info_.success_steps; }
+
+  const World& world() const { return *world_; }
+  World& world() { return *world_; }
+  const Scene& scene() const { return *scene_; }
+  const Camera& camera(const std::string& name) const;
+  const std::vector<Camera>& cameras() const { return cameras_; }
+  /// World points (m) of the end effector(s) where the marker is drawn.
+  virtual std::vector<Eigen::Vector3d> markerPoints() const = 0;
+  /// Renders camera `name` with the current options (RGB).
+  cv::Mat render(const std::string& camera_name);
+  Renderer& renderer();
+
+ protected:
+  /// Called by subclasses' constructors once the scene and cameras are complete.
+  void finalize(std::shared_ptr<Scene> scene, std::vector<Camera> cameras);
+
+  // The steps every task implements.
+  virtual void resetTask(std::mt19937_64& rng) = 0;        ///< place objects and goals; robot to its start
+  virtual void applyAction(const Eigen::VectorXd& action) = 0;  ///< set actuator targets for one env step
+  virtual int substepsPerEnvStep() const = 0;
+  virtual bool successPredicate() const = 0;
+  virtual double reward() const { return successPredicate() ? 1.0 : 0.0; }
+  virtual Eigen::VectorXd proprio() const = 0;
+  virtual Eigen::VectorXd objectState() const = 0;
+  virtual void afterEnvStep() {}
+
+  Observation observe();
+
+  TaskInfo info_;
+  std::shared_ptr<Scene> scene_;
+  std::unique_ptr<World> world_;
+  std::vector<Camera> cameras_;
+  SimState initial_state_;
+
+ private:
+  RenderOptions render_options_;
+  bool render_enabled_ = true;
+  std::unique_ptr<Renderer> renderer_;
+  int env_steps_ = 0;
+  int success_count_ = 0;
+};
+
+}  // namespace mb
