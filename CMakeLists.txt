@@ -42,6 +42,9 @@ target_link_libraries(bullet64 INTERFACE ${BULLET_BulletDynamics} ${BULLET_Bulle
 include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(envs)
+if(EXISTS ${CMAKE_SOURCE_DIR}/encoder/CMakeLists.txt)
+  add_subdirectory(encoder)
+endif()
 add_subdirectory(bench)
 
 include(CTest)

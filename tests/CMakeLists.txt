@@ -1,0 +1,23 @@
+# One GoogleTest executable per folder, named <folder>_tests, linked with the libraries it needs.
+include(GoogleTest)
+function(mb_add_tests folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${folder}_tests ${sources})
+  target_link_libraries(${folder}_tests PRIVATE ${ARGN} GTest::gtest_main Threads::Threads)
+  target_compile_definitions(${folder}_tests PRIVATE
+    MB_BENCH_EXE="$<TARGET_FILE:bench>" MB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(${folder}_tests bench)
+  gtest_discover_tests(${folder}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+mb_add_tests(physics envs_physics)
+mb_add_tests(renderer envs_renderer)
+mb_add_tests(assets envs_physics)
+mb_add_tests(tasks envs_tasks)
+mb_add_tests(bench envs_tasks bench_support)
+if(TARGET encoder)
+  mb_add_tests(encoder encoder)
+endif()
