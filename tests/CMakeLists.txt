@@ -9,11 +9,10 @@ function(mb_add_tests folder)
   target_link_libraries(${folder}_tests PRIVATE ${ARGN} GTest::gtest_main Threads::Threads)
   target_compile_definitions(${folder}_tests PRIVATE
     MB_BENCH_EXE="$<TARGET_FILE:bench>" MB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(${folder}_tests bench)
   gtest_discover_tests(${folder}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-mb_add_tests(physics envs_physics)
+mb_add_tests(physics envs_robots)
 mb_add_tests(renderer envs_renderer)
 mb_add_tests(assets envs_physics)
 mb_add_tests(tasks envs_tasks)

@@ -3,7 +3,6 @@
 
 #include "envs/tasks/task.h"
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,10 +15,5 @@ std::unique_ptr<Task> makeTask(const std::string& id);
 std::vector<std::string> taskIds();
 /// Ids matching a selection: "all", a suite name ("metaworld"), or a comma-separated list of ids.
 std::vector<std::string> selectTasks(const std::string& selection);
-
-/// Registers a factory at static-initialization time (one per task file).
-struct TaskRegistration {
-  TaskRegistration(const std::string& id, std::function<std::unique_ptr<Task>()> factory);
-};
 
 }  // namespace mb

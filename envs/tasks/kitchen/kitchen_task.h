@@ -1,0 +1,43 @@
+#pragma once
+// What every Franka Kitchen style task shares: one kitchen scene (counter, burner knobs, light
+// switch, slide cabinet, hinge cabinet, microwave, kettle) before a Panda-like arm, 9-D normalized
+// joint position control, 80 ms env steps, no action repeat.
+
+#include "envs/controllers/joint_position_controller.h"
+#include "envs/robots/robot.h"
+#include "envs/tasks/task.h"
+
+#include <memory>
+
+namespace mb {
+
+class KitchenTask : public Task {
+ protected:
+  KitchenTask(const std::string& id, int horizon, const std::vector<std::string>& cameras);
+  void applyAction(const Eigen::VectorXd& action) override;
+  int substepsPerEnvStep() const override { return 32; }  // 32 x 2.5 ms = 80 ms
+  Eigen::VectorXd proprio() const override;
+  std::vector<Eigen::Vector3d> markerPoints() const override;
+  Eigen::VectorXd objectState() const override;
+  /// Arm at its start configuration plus a seeded perturbation of up to 0.05 rad per joint.
+  void resetRobot(std::mt19937_64& rng);
+  Eigen::Isometry3d tcp() const { return robot_->tcpPose(*world_); }
+  /// Expert action: joint targets that move the tcp towards `goal` (world frame) by at most
+  /// `max_step` m and `max_turn` rad this step, fingers at `finger` m each.
+  Eigen::VectorXd expertMove(const Eigen::Isometry3d& goal, double finger, double max_step = 0.05,
+                             double max_turn = 0.3) const;
+
+  /// A joint of the kitchen: body index, link index, its range and the task goal value.
+  struct Joint {
+    int body = -1, link = -1;
+    double lower = 0, upper = 0;
+    double value(const World& w) const { return w.jointPosition(body, link); }
+  };
+  Joint joint(const std::string& body, const std::string& link) const;
+
+  std::unique_ptr<Robot> robot_;
+  std::unique_ptr<JointPositionController> controller_;
+  std::vector<Joint> joints_;  ///< every articulated kitchen joint, reported in objectState
+};
+
+}  // namespace mb

@@ -1,0 +1,44 @@
+#pragma once
+// What every Meta-World style task shares: the Sawyer-like arm at the end of a table, 4-D
+// end-effector delta control with a fixed downward gripper, 12.5 ms env steps, action repeat 2.
+
+#include "envs/controllers/ee_delta_controller.h"
+#include "envs/robots/robot.h"
+#include "envs/tasks/task.h"
+
+#include <memory>
+
+namespace mb {
+
+class MetaWorldTask : public Task {
+ public:
+  /// Gripper orientation of every Meta-World task (world frame): approach axis down, fingers along x.
+  static Eigen::Matrix3d downward();
+
+ protected:
+  /// Builds the arena (table, robot) into `scene`; the subclass then adds its objects and calls
+  /// finalizeMetaWorld.
+  MetaWorldTask(const std::string& id, int horizon);
+  void finalizeMetaWorld(std::vector<Camera> cameras);
+
+  void applyAction(const Eigen::VectorXd& action) override;
+  int substepsPerEnvStep() const override { return 5; }  // 5 x 2.5 ms, Meta-World's frame skip
+  Eigen::VectorXd proprio() const override;
+  std::vector<Eigen::Vector3d> markerPoints() const override;
+  /// Puts the arm at its home (tcp at hand_init, gripper down and open).
+  void resetRobot();
+  Eigen::Vector3d hand() const { return robot_->tcpPose(*world_).translation(); }
+  /// Meta-World expert action: move toward `waypoint` with gain `gain`, gripper effort `grip`.
+  Eigen::VectorXd expertMove(const Eigen::Vector3d& waypoint, double gain, double grip) const;
+
+  std::shared_ptr<Scene> building_;  ///< the scene under construction (before finalize)
+  std::unique_ptr<Robot> robot_;
+  std::unique_ptr<EndEffectorDeltaController> controller_;
+  Eigen::Vector3d hand_init_{0, 0.6, 0.2};   ///< m, world frame
+  Eigen::VectorXd home_;                     ///< arm joints putting the tcp at hand_init_
+};
+
+/// The Meta-World 'corner' style camera used by several tasks (world frame).
+Camera metaWorldCorner(const std::string& name);
+
+}  // namespace mb

@@ -1,0 +1,66 @@
+#include "envs/tasks/registry.h"
+
+#include "envs/tasks/kitchen/micro_open.h"
+#include "envs/tasks/metaworld/drawer_close.h"
+#include "envs/tasks/robosuite/panda_lift.h"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace mb {
+
+namespace {
+
+using Factory = std::function<std::unique_ptr<Task>()>;
+
+const std::map<std::string, Factory>& factories() {
+  static const std::map<std::string, Factory> table = {
+      {"metaworld/drawer-close", [] { return std::make_unique<DrawerCloseTask>(); }},
+      {"robosuite/panda-lift", [] { return std::make_unique<PandaLiftTask>(); }},
+      {"kitchen/micro-open", [] { return std::make_unique<MicroOpenTask>(); }},
+  };
+  return table;
+}
+
+std::string knownIds() {
+  std::string s;
+  for (const auto& id : taskIds()) s += (s.empty() ? "" : ", ") + id;
+  return s;
+}
+
+}  // namespace
+
+std::unique_ptr<Task> makeTask(const std::string& id) {
+  auto it = factories().find(id);
+  if (it == factories().end()) throw std::invalid_argument("unknown task id '" + id + "' (known: " + knownIds() + ")");
+  return it->second();
+}
+
+std::vector<std::string> taskIds() {
+  std::vector<std::string> ids;
+  for (const auto& [id, f] : factories()) ids.push_back(id);
+  return ids;
+}
+
+std::vector<std::string> selectTasks(const std::string& selection) {
+  const std::vector<std::string> all = taskIds();
+  if (selection == "all") return all;
+  std::vector<std::string> out;
+  for (const auto& id : all)
+    if (id.rfind(selection + "/", 0) == 0) out.push_back(id);
+  if (!out.empty()) return out;
+  std::stringstream ss(selection);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    if (!factories().count(item)) throw std::invalid_argument("unknown task id '" + item + "' (known: " + knownIds() + ")");
+    out.push_back(item);
+  }
+  if (out.empty()) throw std::invalid_argument("no tasks selected by '" + selection + "'");
+  return out;
+}
+
+}  // namespace mb
