@@ -49,19 +49,19 @@ Eigen::VectorXd PandaLiftTask::expertAction() {
   const bool held = at_cube && opening < 2 * kHalf + 0.004;
   if (held || (cp.z() > kTableTop + kHalf + 0.01 && opening < 2 * kHalf + 0.004)) {
     goal.translation() = Eigen::Vector3d(cp.x(), cp.y(), kTableTop + 0.2);  // lift
-    return expertMove(goal, 1.0, kGripClose);
+    return expertMove(goal, 0.4, kGripClose);
   }
   if (at_cube) {
     goal.translation() = cp;  // close on it
-    return expertMove(goal, 1.0, kGripClose);
+    return expertMove(goal, 0.4, kGripClose);
   }
   const Eigen::AngleAxisd rot_err(goal.linear() * t.linear().transpose());
   if (aboveWithin(tp, cp, 0.008) && rot_err.angle() < 0.1) {
-    goal.translation() = cp;  // descend
-    return expertMove(goal, 1.0, kGripOpen);
+    goal.translation() = cp;  // descend, slowly near the cube
+    return expertMove(goal, 0.4, kGripOpen, 0.4);
   }
   goal.translation() = Eigen::Vector3d(cp.x(), cp.y(), std::max(tp.z(), cp.z() + 0.06));  // above it
-  return expertMove(goal, 1.0, kGripOpen);
+  return expertMove(goal, 0.4, kGripOpen);
 }
 
 }  // namespace mb

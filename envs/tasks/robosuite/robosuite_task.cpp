@@ -57,10 +57,11 @@ Eigen::VectorXd RoboSuiteTask::proprio() const {
 
 std::vector<Eigen::Vector3d> RoboSuiteTask::markerPoints() const { return {tcp().translation()}; }
 
-Eigen::VectorXd RoboSuiteTask::expertMove(const Eigen::Isometry3d& goal, double gain, double grip) const {
+Eigen::VectorXd RoboSuiteTask::expertMove(const Eigen::Isometry3d& goal, double gain, double grip,
+                                          double max_speed) const {
   const Eigen::Isometry3d t = tcp();
   Eigen::VectorXd a(7);
-  a.head<3>() = (gain * (goal.translation() - t.translation()) / 0.05).cwiseMax(-1.0).cwiseMin(1.0);
+  a.head<3>() = (gain * (goal.translation() - t.translation()) / 0.05).cwiseMax(-max_speed).cwiseMin(max_speed);
   const Eigen::AngleAxisd err(goal.linear() * t.linear().transpose());
   a.segment<3>(3) = (gain * err.angle() * err.axis() / 0.5).cwiseMax(-1.0).cwiseMin(1.0);
   a[6] = grip;

@@ -22,8 +22,9 @@ class RoboSuiteTask : public Task {
   std::vector<Eigen::Vector3d> markerPoints() const override;
   void resetRobot();
   Eigen::Isometry3d tcp() const { return robot_->tcpPose(*world_); }
-  /// Expert action towards tcp pose `goal` (world frame) with proportional gains, gripper `grip`.
-  Eigen::VectorXd expertMove(const Eigen::Isometry3d& goal, double gain, double grip) const;
+  /// Expert action towards tcp pose `goal` (world frame) with proportional gain `gain`, gripper
+  /// `grip`, translation entries limited to `max_speed` (fraction of the largest step).
+  Eigen::VectorXd expertMove(const Eigen::Isometry3d& goal, double gain, double grip, double max_speed = 1.0) const;
 
   static constexpr double kTableTop = 0.8;  ///< m, world z of the table surface
   std::shared_ptr<Scene> building_;
