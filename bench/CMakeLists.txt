@@ -1,3 +1,13 @@
+# Support library of the bench commands (demo files, episodes, progress), also used by tests.
+file(GLOB BENCH_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(bench_support ${BENCH_SUPPORT_SOURCES})
+target_include_directories(bench_support PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(bench_support PUBLIC envs_tasks opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
+  ${HDF5_CXX_LIBRARIES} nlohmann_json::nlohmann_json Threads::Threads)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(bench_support PUBLIC CLI11::CLI11)
+endif()
+
 # The bench executable: main.cpp plus one file per subcommand (each registers itself).
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bench ${BENCH_SOURCES})

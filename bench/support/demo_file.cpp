@@ -1,0 +1,476 @@
+#include "bench/support/demo_file.h"
+
+#include <H5Cpp.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace mb::bench {
+
+std::string imageDatasetName(const std::string& camera) { return camera + "_image"; }
+
+namespace {
+
+struct QuietHdf5 {
+  QuietHdf5() { H5::Exception::dontPrint(); }
+};
+void quiet() { static QuietHdf5 once; }
+
+std::string h5message(const H5::Exception& e) {
+  std::string detail = e.getDetailMsg();
+  std::string func = e.getFuncName();
+  return func.empty() ? detail : func + ": " + detail;
+}
+
+// ---- writing helpers ----
+
+void writeStringAttribute(H5::H5Object& object, const char* name, const std::string& value) {
+  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  type.setCset(H5T_CSET_UTF8);
+  H5::Attribute attribute = object.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
+  attribute.write(type, value);
+}
+
+void writeInt64Attribute(H5::H5Object& object, const char* name, int64_t value) {
+  H5::Attribute attribute = object.createAttribute(name, H5::PredType::STD_I64LE, H5::DataSpace(H5S_SCALAR));
+  attribute.write(H5::PredType::NATIVE_INT64, &value);
+}
+
+void writeUint64Attribute(H5::H5Object& object, const char* name, uint64_t value) {
+  H5::Attribute attribute = object.createAttribute(name, H5::PredType::STD_U64LE, H5::DataSpace(H5S_SCALAR));
+  attribute.write(H5::PredType::NATIVE_UINT64, &value);
+}
+
+// Objects are written without modification times, so that the same content gives the same bytes.
+H5::DSetCreatPropList datasetProperties() {
+  H5::DSetCreatPropList plist;
+  H5Pset_obj_track_times(plist.getId(), false);
+  return plist;
+}
+
+H5::Group createGroupAt(hid_t parent, const std::string& name) {
+  hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_obj_track_times(gcpl, false);
+  hid_t id = H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  if (id < 0) throw H5::GroupIException("createGroup", "cannot create group '" + name + "'");
+  H5::Group group(id);
+  // The C++ wrapper may take its own reference; keep exactly one so that closing releases it.
+  if (H5Iget_ref(id) > 1) H5Idec_ref(id);
+  return group;
+}
+
+H5::Group createGroup(const H5::Group& parent, const std::string& name) { return createGroupAt(parent.getId(), name); }
+H5::Group createRootGroup(H5::H5File& file, const std::string& name) { return createGroupAt(file.getId(), name); }
+
+template <class T>
+void writeDataset(H5::Group& group, const char* name, const H5::PredType& file_type, const H5::PredType& mem_type,
+                  const T* values, std::vector<hsize_t> dims) {
+  H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
+  H5::DataSet dataset = group.createDataSet(name, file_type, space, datasetProperties());
+  hsize_t count = 1;
+  for (hsize_t d : dims) count *= d;
+  if (count > 0) dataset.write(values, mem_type);
+}
+
+// ---- reading helpers ----
+
+bool hasAttribute(const H5::H5Object& object, const char* name) { return object.attrExists(name); }
+
+}  // namespace
+
+// ============================== writer ==============================
+
+struct DemoWriter::Impl {
+  explicit Impl(const std::string& path) : file(path, H5F_ACC_TRUNC), data(createRootGroup(file, "data")) {}
+  H5::H5File file;
+  H5::Group data;
+  // Shapes fixed by the first episode.
+  bool have_shape = false;
+  Eigen::Index proprio_cols = 0, object_cols = 0, action_cols = 0, state_cols = 0;
+  std::map<std::string, std::pair<int, int>> image_sizes;  // camera -> (height, width)
+};
+
+DemoWriter::DemoWriter(std::string path, DemoFileInfo info) : path_(std::move(path)), info_(std::move(info)) {
+  quiet();
+  if (path_.empty()) throw std::invalid_argument("demo file: empty output path");
+  const std::string tmp = tempPath();
+  std::error_code ec;
+  fs::path parent = fs::path(path_).parent_path();
+  if (!parent.empty() && !fs::exists(parent, ec)) {
+    fs::create_directories(parent, ec);
+    if (ec) throw std::runtime_error("cannot create directory '" + parent.string() + "' for '" + path_ + "': " + ec.message());
+  }
+  if (fs::is_directory(path_, ec)) throw std::runtime_error("cannot write '" + path_ + "': it is a directory");
+  // Probe with stdio first for a readable errno message.
+  if (std::FILE* probe = std::fopen(tmp.c_str(), "wb")) {
+    std::fclose(probe);
+  } else {
+    throw std::runtime_error("cannot write '" + tmp + "': " + std::strerror(errno));
+  }
+  try {
+    impl_ = std::make_unique<Impl>(tmp);
+    writeStringAttribute(impl_->data, "env", info_.env);
+    writeStringAttribute(impl_->data, "view", info_.view);
+    writeInt64Attribute(impl_->data, "marker", info_.marker ? 1 : 0);
+    writeStringAttribute(impl_->data, "env_args", info_.env_args);
+  } catch (const H5::Exception& e) {
+    impl_.reset();
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot create HDF5 file '" + tmp + "': " + h5message(e));
+  }
+}
+
+DemoWriter::~DemoWriter() {
+  if (committed_) return;
+  if (impl_) {
+    try {
+      impl_->data.close();
+      impl_->file.close();
+    } catch (...) {
+    }
+    impl_.reset();
+  }
+  std::remove(tempPath().c_str());
+}
+
+void DemoWriter::add(const EpisodeRecord& ep) {
+  if (committed_) throw std::logic_error("demo file '" + path_ + "': add() after commit()");
+  if (failed_ || !impl_) throw std::runtime_error("demo file '" + path_ + "': an earlier write failed");
+  const Eigen::Index n = ep.actions.rows();
+  auto bad = [&](const std::string& what) {
+    return std::invalid_argument("demo file '" + path_ + "', episode with seed " + std::to_string(ep.seed) + ": " + what);
+  };
+  if (n <= 0) throw bad("no steps");
+  auto checkRows = [&](Eigen::Index rows, const char* name) {
+    if (rows != n)
+      throw bad(std::string(name) + " has " + std::to_string(rows) + " rows, actions has " + std::to_string(n));
+  };
+  checkRows(ep.proprio.rows(), "proprio");
+  checkRows(ep.object_state.rows(), "object_state");
+  checkRows(ep.rewards.size(), "rewards");
+  checkRows(static_cast<Eigen::Index>(ep.dones.size()), "dones");
+  checkRows(ep.states.rows(), "states");
+  for (const auto& [camera, frames] : ep.images) {
+    if (camera.empty() || camera.find('/') != std::string::npos) throw bad("bad camera name '" + camera + "'");
+    checkRows(static_cast<Eigen::Index>(frames.size()), ("images of camera " + camera).c_str());
+    for (const cv::Mat& f : frames) {
+      if (f.type() != CV_8UC3) throw bad("images of camera " + camera + " are not CV_8UC3");
+      if (f.size() != frames[0].size()) throw bad("images of camera " + camera + " change size");
+    }
+  }
+  Impl& im = *impl_;
+  if (im.have_shape) {
+    auto checkCols = [&](Eigen::Index cols, Eigen::Index want, const char* name) {
+      if (cols != want)
+        throw bad(std::string(name) + " has " + std::to_string(cols) + " columns, earlier episodes " + std::to_string(want));
+    };
+    checkCols(ep.proprio.cols(), im.proprio_cols, "proprio");
+    checkCols(ep.object_state.cols(), im.object_cols, "object_state");
+    checkCols(ep.actions.cols(), im.action_cols, "actions");
+    checkCols(ep.states.cols(), im.state_cols, "states");
+    if (ep.images.size() != im.image_sizes.size()) throw bad("cameras differ from earlier episodes");
+    for (const auto& [camera, frames] : ep.images) {
+      auto it = im.image_sizes.find(camera);
+      if (it == im.image_sizes.end()) throw bad("camera " + camera + " is not in earlier episodes");
+      if (it->second != std::make_pair(frames[0].rows, frames[0].cols)) throw bad("images of camera " + camera + " differ in size from earlier episodes");
+    }
+  }
+
+  const std::string name = "demo_" + std::to_string(episodes_);
+  try {
+    H5::Group demo = createGroup(im.data, name);
+    writeInt64Attribute(demo, "num_samples", n);
+    writeUint64Attribute(demo, "seed", ep.seed);
+    H5::Group obs = createGroup(demo, "obs");
+    const hsize_t hn = static_cast<hsize_t>(n);
+    for (const auto& [camera, frames] : ep.images) {
+      const hsize_t h = frames[0].rows, w = frames[0].cols;
+      hsize_t dims[4] = {hn, h, w, 3}, chunk[4] = {1, h, w, 3};
+      H5::DSetCreatPropList plist = datasetProperties();
+      plist.setChunk(4, chunk);
+      plist.setDeflate(4);
+      H5::DataSet dataset = obs.createDataSet(imageDatasetName(camera), H5::PredType::STD_U8LE, H5::DataSpace(4, dims), plist);
+      H5::DataSpace memory(4, chunk);
+      for (hsize_t k = 0; k < hn; ++k) {
+        cv::Mat frame = frames[k].isContinuous() ? frames[k] : frames[k].clone();
+        H5::DataSpace file_space = dataset.getSpace();
+        hsize_t start[4] = {k, 0, 0, 0};
+        file_space.selectHyperslab(H5S_SELECT_SET, chunk, start);
+        dataset.write(frame.data, H5::PredType::NATIVE_UINT8, memory, file_space);
+      }
+    }
+    writeDataset(obs, "proprio", H5::PredType::IEEE_F32LE, H5::PredType::NATIVE_FLOAT, ep.proprio.data(),
+                 {hn, static_cast<hsize_t>(ep.proprio.cols())});
+    writeDataset(obs, "object_state", H5::PredType::IEEE_F32LE, H5::PredType::NATIVE_FLOAT, ep.object_state.data(),
+                 {hn, static_cast<hsize_t>(ep.object_state.cols())});
+    writeDataset(demo, "actions", H5::PredType::IEEE_F32LE, H5::PredType::NATIVE_FLOAT, ep.actions.data(),
+                 {hn, static_cast<hsize_t>(ep.actions.cols())});
+    writeDataset(demo, "rewards", H5::PredType::IEEE_F32LE, H5::PredType::NATIVE_FLOAT, ep.rewards.data(), {hn});
+    writeDataset(demo, "dones", H5::PredType::STD_U8LE, H5::PredType::NATIVE_UINT8, ep.dones.data(), {hn});
+    writeDataset(demo, "states", H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE, ep.states.data(),
+                 {hn, static_cast<hsize_t>(ep.states.cols())});
+  } catch (const H5::Exception& e) {
+    failed_ = true;
+    throw std::runtime_error("cannot write data/" + name + " to '" + tempPath() + "': " + h5message(e));
+  }
+  if (!im.have_shape) {
+    im.have_shape = true;
+    im.proprio_cols = ep.proprio.cols();
+    im.object_cols = ep.object_state.cols();
+    im.action_cols = ep.actions.cols();
+    im.state_cols = ep.states.cols();
+    for (const auto& [camera, frames] : ep.images) im.image_sizes[camera] = {frames[0].rows, frames[0].cols};
+  }
+  ++episodes_;
+  samples_ += n;
+}
+
+void DemoWriter::commit() {
+  if (committed_) return;
+  if (failed_ || !impl_) throw std::runtime_error("demo file '" + path_ + "': an earlier write failed; not committed");
+  const std::string tmp = tempPath();
+  try {
+    writeInt64Attribute(impl_->data, "total", samples_);
+    impl_->data.close();
+    impl_->file.flush(H5F_SCOPE_GLOBAL);
+    impl_->file.close();
+  } catch (const H5::Exception& e) {
+    failed_ = true;
+    throw std::runtime_error("cannot finish '" + tmp + "': " + h5message(e));
+  }
+  impl_.reset();
+  std::error_code ec;
+  fs::rename(tmp, path_, ec);
+  if (ec) {
+    failed_ = true;
+    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path_ + "': " + ec.message());
+  }
+  committed_ = true;
+}
+
+// ============================== reader ==============================
+
+struct DemoReader::Impl {
+  explicit Impl(const std::string& path) : file(path, H5F_ACC_RDONLY) {}
+  H5::H5File file;
+  std::unique_ptr<H5::Group> group;
+  const H5::Group& data() const { return *group; }
+};
+
+namespace {
+
+std::string readStringAttribute(const std::string& path, const H5::H5Object& object, const std::string& where,
+                                const char* name) {
+  if (!hasAttribute(object, name)) throw std::runtime_error("demo file '" + path + "': " + where + " has no attribute '" + name + "'");
+  H5::Attribute attribute = object.openAttribute(name);
+  if (attribute.getTypeClass() != H5T_STRING)
+    throw std::runtime_error("demo file '" + path + "': attribute '" + name + "' of " + where + " is not a string");
+  std::string value;
+  attribute.read(attribute.getStrType(), value);
+  return value;
+}
+
+template <class T>
+T readIntAttribute(const std::string& path, const H5::H5Object& object, const std::string& where, const char* name,
+                   const H5::PredType& mem_type) {
+  if (!hasAttribute(object, name)) throw std::runtime_error("demo file '" + path + "': " + where + " has no attribute '" + name + "'");
+  H5::Attribute attribute = object.openAttribute(name);
+  if (attribute.getTypeClass() != H5T_INTEGER)
+    throw std::runtime_error("demo file '" + path + "': attribute '" + name + "' of " + where + " is not an integer");
+  T value{};
+  attribute.read(mem_type, &value);
+  return value;
+}
+
+}  // namespace
+
+DemoReader::DemoReader(const std::string& path) : path_(path) {
+  quiet();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw std::runtime_error("demo file '" + path + "' does not exist");
+  try {
+    impl_ = std::make_unique<Impl>(path);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("cannot open demo file '" + path + "' (not an HDF5 file, or truncated or damaged): " + h5message(e));
+  }
+  try {
+    if (!impl_->file.nameExists("data")) throw std::runtime_error("demo file '" + path + "' has no group 'data'");
+    impl_->group = std::make_unique<H5::Group>(impl_->file.openGroup("data"));
+    info_.env = readStringAttribute(path, impl_->data(), "group 'data'", "env");
+    info_.view = readStringAttribute(path, impl_->data(), "group 'data'", "view");
+    info_.marker = readIntAttribute<int64_t>(path, impl_->data(), "group 'data'", "marker", H5::PredType::NATIVE_INT64) != 0;
+    info_.env_args = readStringAttribute(path, impl_->data(), "group 'data'", "env_args");
+    info_.total = readIntAttribute<int64_t>(path, impl_->data(), "group 'data'", "total", H5::PredType::NATIVE_INT64);
+
+    std::set<long> indices;
+    const hsize_t count = impl_->data().getNumObjs();
+    for (hsize_t i = 0; i < count; ++i) {
+      std::string name = impl_->data().getObjnameByIdx(i);
+      if (name.rfind("demo_", 0) != 0) continue;
+      char* end = nullptr;
+      long k = std::strtol(name.c_str() + 5, &end, 10);
+      if (*end != '\0' || k < 0) throw std::runtime_error("demo file '" + path + "': unexpected group 'data/" + name + "'");
+      indices.insert(k);
+    }
+    const long n = static_cast<long>(indices.size());
+    for (long k = 0; k < n; ++k)
+      if (!indices.count(k)) throw std::runtime_error("demo file '" + path + "': group 'data/demo_" + std::to_string(k) + "' is missing (demos are not numbered 0.." + std::to_string(n - 1) + ")");
+    int64_t sum = 0;
+    for (long k = 0; k < n; ++k) {
+      const std::string where = "group 'data/demo_" + std::to_string(k) + "'";
+      H5::Group demo = impl_->data().openGroup("demo_" + std::to_string(k));
+      num_samples_.push_back(readIntAttribute<int64_t>(path, demo, where, "num_samples", H5::PredType::NATIVE_INT64));
+      seeds_.push_back(readIntAttribute<uint64_t>(path, demo, where, "seed", H5::PredType::NATIVE_UINT64));
+      sum += num_samples_.back();
+    }
+    if (sum != info_.total)
+      throw std::runtime_error("demo file '" + path + "': attribute 'total' is " + std::to_string(info_.total) +
+                               " but the demos hold " + std::to_string(sum) + " samples");
+    if (n > 0 && impl_->data().nameExists("demo_0/obs")) {
+      H5::Group obs = impl_->data().openGroup("demo_0/obs");
+      for (hsize_t i = 0; i < obs.getNumObjs(); ++i) {
+        std::string name = obs.getObjnameByIdx(i);
+        if (name.size() > 6 && name.compare(name.size() - 6, 6, "_image") == 0) cameras_.push_back(name.substr(0, name.size() - 6));
+      }
+      std::sort(cameras_.begin(), cameras_.end());
+    }
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("demo file '" + path + "' is damaged: " + h5message(e));
+  }
+}
+
+DemoReader::~DemoReader() = default;
+
+int64_t DemoReader::numSamples(int k) const {
+  if (k < 0 || k >= numEpisodes()) throw std::out_of_range("demo file '" + path_ + "': no demo_" + std::to_string(k));
+  return num_samples_[k];
+}
+
+uint64_t DemoReader::seed(int k) const {
+  numSamples(k);
+  return seeds_[k];
+}
+
+namespace {
+
+// Opens `name` (a path relative to `data`), checks its rank and leading dimension, returns its dims.
+H5::DataSet openChecked(const std::string& file, const H5::Group& data, const std::string& name, int rank,
+                        int64_t rows, std::vector<hsize_t>& dims) {
+  // Check each level so that a missing group is named precisely.
+  std::string sofar;
+  size_t pos = 0;
+  while (true) {
+    size_t slash = name.find('/', pos);
+    sofar = name.substr(0, slash);
+    if (!data.nameExists(sofar))
+      throw std::runtime_error("demo file '" + file + "': missing " + std::string(slash == std::string::npos ? "dataset" : "group") +
+                               " 'data/" + sofar + "'");
+    if (slash == std::string::npos) break;
+    pos = slash + 1;
+  }
+  H5::DataSet dataset = data.openDataSet(name);
+  H5::DataSpace space = dataset.getSpace();
+  if (space.getSimpleExtentNdims() != rank)
+    throw std::runtime_error("demo file '" + file + "': dataset 'data/" + name + "' has rank " +
+                             std::to_string(space.getSimpleExtentNdims()) + ", expected " + std::to_string(rank));
+  dims.resize(rank);
+  space.getSimpleExtentDims(dims.data());
+  if (static_cast<int64_t>(dims[0]) != rows)
+    throw std::runtime_error("demo file '" + file + "': dataset 'data/" + name + "' has " + std::to_string(dims[0]) +
+                             " rows, num_samples is " + std::to_string(rows));
+  return dataset;
+}
+
+template <class Matrix>
+Matrix readMatrix(const std::string& file, const H5::Group& data, const std::string& name, int64_t rows,
+                  const H5::PredType& mem_type) {
+  std::vector<hsize_t> dims;
+  H5::DataSet dataset = openChecked(file, data, name, 2, rows, dims);
+  Matrix m(static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
+  if (m.size() > 0) dataset.read(m.data(), mem_type);
+  return m;
+}
+
+}  // namespace
+
+#define MB_READ_GUARD(what)                                                                                  \
+  catch (const H5::Exception& e) {                                                                         \
+    throw std::runtime_error("demo file '" + path_ + "': cannot read " + (what) + " (truncated or damaged): " + \
+                             h5message(e));                                                                \
+  }
+
+std::vector<cv::Mat> DemoReader::images(int k, const std::string& camera) const {
+  const int64_t n = numSamples(k);
+  const std::string name = "demo_" + std::to_string(k) + "/obs/" + imageDatasetName(camera);
+  try {
+    std::vector<hsize_t> dims;
+    H5::DataSet dataset = openChecked(path_, impl_->data(), name, 4, n, dims);
+    if (dims[3] != 3) throw std::runtime_error("demo file '" + path_ + "': dataset 'data/" + name + "' does not have 3 channels");
+    const int h = static_cast<int>(dims[1]), w = static_cast<int>(dims[2]);
+    cv::Mat all(static_cast<int>(n) * h, w, CV_8UC3);
+    if (!all.empty()) dataset.read(all.data, H5::PredType::NATIVE_UINT8);
+    std::vector<cv::Mat> frames;
+    frames.reserve(n);
+    for (int64_t t = 0; t < n; ++t) frames.push_back(all.rowRange(static_cast<int>(t) * h, static_cast<int>(t + 1) * h));
+    return frames;
+  }
+  MB_READ_GUARD("dataset 'data/" + name + "'")
+}
+
+RowMatrixf DemoReader::actions(int k) const {
+  const int64_t n = numSamples(k);
+  const std::string name = "demo_" + std::to_string(k) + "/actions";
+  try {
+    return readMatrix<RowMatrixf>(path_, impl_->data(), name, n, H5::PredType::NATIVE_FLOAT);
+  }
+  MB_READ_GUARD("dataset 'data/" + name + "'")
+}
+
+EpisodeRecord DemoReader::episode(int k) const {
+  const int64_t n = numSamples(k);
+  const std::string demo = "demo_" + std::to_string(k);
+  EpisodeRecord ep;
+  ep.seed = seeds_[k];
+  std::string current;
+  try {
+    if (!impl_->data().nameExists(demo + "/obs")) throw std::runtime_error("demo file '" + path_ + "': missing group 'data/" + demo + "/obs'");
+    H5::Group obs = impl_->data().openGroup(demo + "/obs");
+    std::vector<std::string> cams;
+    for (hsize_t i = 0; i < obs.getNumObjs(); ++i) {
+      std::string name = obs.getObjnameByIdx(i);
+      if (name.size() > 6 && name.compare(name.size() - 6, 6, "_image") == 0) cams.push_back(name.substr(0, name.size() - 6));
+    }
+    for (const std::string& camera : cams) ep.images[camera] = images(k, camera);
+    current = demo + "/obs/proprio";
+    ep.proprio = readMatrix<RowMatrixf>(path_, impl_->data(), current, n, H5::PredType::NATIVE_FLOAT);
+    current = demo + "/obs/object_state";
+    ep.object_state = readMatrix<RowMatrixf>(path_, impl_->data(), current, n, H5::PredType::NATIVE_FLOAT);
+    current = demo + "/actions";
+    ep.actions = readMatrix<RowMatrixf>(path_, impl_->data(), current, n, H5::PredType::NATIVE_FLOAT);
+    current = demo + "/states";
+    ep.states = readMatrix<RowMatrixd>(path_, impl_->data(), current, n, H5::PredType::NATIVE_DOUBLE);
+    std::vector<hsize_t> dims;
+    current = demo + "/rewards";
+    H5::DataSet rewards = openChecked(path_, impl_->data(), current, 1, n, dims);
+    ep.rewards.resize(n);
+    rewards.read(ep.rewards.data(), H5::PredType::NATIVE_FLOAT);
+    current = demo + "/dones";
+    H5::DataSet dones = openChecked(path_, impl_->data(), current, 1, n, dims);
+    ep.dones.resize(n);
+    dones.read(ep.dones.data(), H5::PredType::NATIVE_UINT8);
+  }
+  MB_READ_GUARD(current.empty() ? "group 'data/" + demo + "'" : "dataset 'data/" + current + "'")
+  return ep;
+}
+
+#undef MB_READ_GUARD
+
+}  // namespace mb::bench
