@@ -1,0 +1,38 @@
+#pragma once
+// NumPy .npy files of 2-D float32 arrays (format version 1.0, little-endian, C order).
+
+#include "encoder/encoder.h"
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+namespace mb {
+
+/// Writes `f` (rows x dim float32) to `path` as a .npy file; throws std::runtime_error on I/O errors.
+void writeNpy(const std::string& path, const Features& f);
+
+/// Reads a 2-D '<f4' C-order .npy file; throws std::runtime_error naming the file and the problem
+/// (not .npy, other dtype or rank, truncated data).
+Features readNpy(const std::string& path);
+
+/// Writes a float32 .npy file of `dim` columns block of rows by block, so that large outputs need
+/// not be held in memory; the row count goes into the header when the file is closed.
+class NpyWriter {
+ public:
+  /// Creates `path`; throws std::runtime_error when it cannot be created.
+  NpyWriter(const std::string& path, std::int64_t dim);
+  /// Appends f.rows rows; throws std::runtime_error when f.dim differs from dim or on I/O errors.
+  void append(const Features& f);
+  /// Writes the final header and closes; throws std::runtime_error on I/O errors.
+  void close();
+  /// Rows appended so far.
+  std::int64_t rows() const { return rows_; }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  std::int64_t dim_, rows_ = 0;
+};
+
+}  // namespace mb

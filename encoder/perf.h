@@ -1,0 +1,23 @@
+#pragma once
+// Measurements for `bench perf encoder`: the machine's GEMM rate (the roofline) and the arithmetic
+// of a ResNet forward pass. No libtorch in this header.
+
+#include "encoder/encoder.h"
+
+#include <string>
+
+namespace mb {
+
+/// GFLOP/s of an n x n x n matrix product through libtorch (at::mm: the BLAS for fp32, oneDNN for
+/// bf16), on `threads` threads, timed over at least `min_seconds` after one warm-up product.
+double measureGemmGflops(Precision precision, int threads, int n = 2048, double min_seconds = 1.0);
+
+/// GFLOP (2 x multiply-adds of every convolution) of one forward pass of the torchvision ResNet of
+/// `depth` (18, 34, 50, 101, 152) on a size x size image; throws std::invalid_argument on other depths.
+double resnetGflopPerImage(int depth, int size);
+
+/// The file of the BLAS library that provides sgemm_ in this process (e.g. .../openblas-pthread/
+/// libblas.so.3), or "unknown".
+std::string blasLibrary();
+
+}  // namespace mb
