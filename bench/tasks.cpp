@@ -65,10 +65,18 @@ void listTasks(const std::string& selection) {
 CommandRegistration reg([](CLI::App& app) {
   auto* cmd = app.add_subcommand("tasks", "List the registered tasks: id, robot, cameras, horizon, action repeat, action size");
   auto selection = std::make_shared<std::string>("all");
+  auto ids_only = std::make_shared<bool>(false);
+  cmd->add_flag("--ids", *ids_only, "print only the selected ids, one per line (for scripts)");
   cmd->add_option("--tasks", *selection, "which tasks: all, a suite name (metaworld, robosuite, kitchen) or comma-separated ids")
       ->capture_default_str();
   cmd->footer("Each task is built once to read its facts (no episode is run).");
-  cmd->callback([selection]() { listTasks(*selection); });
+  cmd->callback([selection, ids_only]() {
+    if (*ids_only) {
+      for (const auto& id : selectTasks(*selection)) std::cout << id << "\n";
+      return;
+    }
+    listTasks(*selection);
+  });
 });
 
 }  // namespace

@@ -43,7 +43,7 @@ struct Scene {
   std::vector<BodySpec> bodies;
   double gravity = 9.81;       ///< m/s^2, along -z
   double timestep = 0.0025;    ///< physics sub-step (s)
-  int solver_iterations = 50;
+  int solver_iterations = 20;
 
   /// Index of the body called `name`; throws std::runtime_error if absent.
   int bodyIndex(const std::string& name) const;

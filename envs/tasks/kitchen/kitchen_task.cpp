@@ -1,6 +1,7 @@
 #include "envs/tasks/kitchen/kitchen_task.h"
 
 #include "envs/physics/asset_path.h"
+#include "envs/physics/urdf_loader.h"
 #include "envs/tasks/parts.h"
 #include "envs/tasks/samplers.h"
 
@@ -13,11 +14,11 @@ Camera kitchenCamera(const std::string& name) {
   c.name = name;
   c.fovy_deg = 50;
   if (name == "left_cap2") {
-    c.eye = Eigen::Vector3d(0.35, -0.55, 0.85);
-    c.target = Eigen::Vector3d(-0.45, 0.55, 0.15);
+    c.eye = Eigen::Vector3d(0.25, -0.55, 0.9);
+    c.target = Eigen::Vector3d(-0.55, 0.35, 0.1);
   } else {  // right_cap2
-    c.eye = Eigen::Vector3d(-0.35, -0.55, 0.85);
-    c.target = Eigen::Vector3d(0.35, 0.6, 0.35);
+    c.eye = Eigen::Vector3d(-0.3, -0.55, 0.9);
+    c.target = Eigen::Vector3d(0.25, 0.45, 0.3);
   }
   return c;
 }
@@ -35,21 +36,32 @@ KitchenTask::KitchenTask(const std::string& id, int horizon, const std::vector<s
   info_.env_step_seconds = 0.08;
   info_.cameras = cameras;
   auto scene = std::make_shared<Scene>();
-  scene->timestep = 0.0025;
+  scene->timestep = 0.008;
   // The kitchen before the robot (base at the world origin, facing +y); see docs/tasks.md.
-  addAssetBody(*scene, "counter", "objects/kitchen_counter.urdf", poseXYZYaw(0, 0.75, 0), true);
-  addAssetBody(*scene, "burners", "objects/kitchen_burners.urdf", poseXYZYaw(0.05, 0.62, 0), true);
-  addAssetBody(*scene, "light", "objects/kitchen_light.urdf", poseXYZYaw(-0.25, 0.72, 0.25), true);
-  addAssetBody(*scene, "slide_cabinet", "objects/kitchen_slide_cabinet.urdf", poseXYZYaw(0.3, 0.72, 0.55), true);
-  addAssetBody(*scene, "hinge_cabinet", "objects/kitchen_hinge_cabinet.urdf", poseXYZYaw(-0.45, 0.72, 0.55), true);
-  addAssetBody(*scene, "microwave", "objects/kitchen_microwave.urdf", poseXYZYaw(-0.55, 0.42, 0), true);
-  addAssetBody(*scene, "kettle", "objects/kitchen_kettle.urdf", poseXYZYaw(-0.1, 0.45, 0.0), false);
+  addAssetBody(*scene, "counter", "objects/kitchen_counter.urdf", poseXYZYaw(0, 0.15, 0), true);
+  addAssetBody(*scene, "burners", "objects/kitchen_burners.urdf", poseXYZYaw(-0.02, 0.25, 0), true);
+  addAssetBody(*scene, "light", "objects/kitchen_light.urdf", poseXYZYaw(-0.33, 0.62, 0.27), true);
+  addAssetBody(*scene, "slide_cabinet", "objects/kitchen_slide_cabinet.urdf", poseXYZYaw(0.47, 0.50, 0.55), true);
+  addAssetBody(*scene, "hinge_cabinet", "objects/kitchen_hinge_cabinet.urdf", poseXYZYaw(-0.45, 0.50, 0.55), true);
+  addAssetBody(*scene, "microwave", "objects/kitchen_microwave.urdf", poseXYZYaw(-0.6, 0.32, 0, 0.6), true);
+  addAssetBody(*scene, "kettle", "objects/kitchen_kettle.urdf", poseXYZYaw(0.13, 0.5, 0.03), false);
   RobotConfig rc;
   rc.name = "panda";
   rc.urdf = assetPath("robots/panda.urdf");
   rc.base_pose = poseXYZYaw(0, 0, 0, M_PI / 2);
   rc.home.resize(7);
-  rc.home << 0, -0.3, 0, -2.2, 0, 2.0, M_PI / 4;
+  rc.home << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;  // Panda's ready pose as IK seed; the start pose is solved below
+  {
+    // Start: tcp 0.3 m above the counter in front of the stove, gripper pointing down.
+    BodyModel panda = loadUrdf(rc.urdf, true);
+    KinematicChain chain(panda, "tcp");
+    Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+    start.linear() = rc.base_pose.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    start.translation() = Eigen::Vector3d(0.0, 0.4, 0.3);
+    IkOptions o;
+    o.iterations = 300;
+    rc.home = solveIk(chain, rc.base_pose.inverse() * start, rc.home, true, o);
+  }
   robot_ = std::make_unique<Robot>(*scene, rc);
   controller_ = std::make_unique<JointPositionController>(*robot_);
   std::vector<Camera> cams;
@@ -93,18 +105,29 @@ Eigen::VectorXd KitchenTask::objectState() const {
 
 std::vector<Eigen::Vector3d> KitchenTask::markerPoints() const { return {tcp().translation()}; }
 
-Eigen::VectorXd KitchenTask::expertMove(const Eigen::Isometry3d& goal, double finger, double max_step,
-                                        double max_turn) const {
-  const Eigen::Isometry3d t = tcp();
-  Eigen::Isometry3d next = goal;
-  const Eigen::Vector3d d = goal.translation() - t.translation();
-  if (d.norm() > max_step) next.translation() = t.translation() + d * (max_step / d.norm());
-  const Eigen::Quaterniond q0(t.linear()), q1(goal.linear());
-  const double angle = q0.angularDistance(q1);
-  if (angle > max_turn) next.linear() = q0.slerp(max_turn / angle, q1).toRotationMatrix();
-  IkOptions o;
-  o.iterations = 50;
-  const Eigen::VectorXd q = robot_->inverseKinematics(*world_, next, true, o);
+Eigen::VectorXd KitchenTask::expertMove(const Eigen::Isometry3d& goal, double finger, double max_joint_step) const {
+  const Eigen::Isometry3d in_base = robot_->config().base_pose.inverse() * goal;
+  // A few seeds: the start pose turned towards the goal, with the wrist turned either way; the
+  // best solution wins (fixed seeds, so the choice is deterministic).
+  Eigen::VectorXd solution;
+  double best = 1e9;
+  for (double wrist : {0.0, M_PI / 2, -M_PI / 2}) {
+    Eigen::VectorXd seed = robot_->config().home;
+    seed[0] = std::atan2(in_base.translation().y(), in_base.translation().x());
+    seed[6] += wrist;
+    IkOptions o;
+    o.iterations = 100;
+    const Eigen::VectorXd q = solveIk(robot_->chain(), in_base, seed, true, o);
+    const Eigen::Isometry3d reached = robot_->chain().forward(q);
+    const double err = (reached.translation() - in_base.translation()).norm() +
+                       0.1 * Eigen::AngleAxisd(reached.linear() * in_base.linear().transpose()).angle();
+    if (err < best - 1e-4) {
+      best = err;
+      solution = q;
+    }
+  }
+  const Eigen::VectorXd current = robot_->armTargets(*world_);
+  const Eigen::VectorXd q = current + (solution - current).cwiseMax(-max_joint_step).cwiseMin(max_joint_step);
   return controller_->normalize(q, finger);
 }
 

@@ -15,17 +15,18 @@ class KitchenTask : public Task {
  protected:
   KitchenTask(const std::string& id, int horizon, const std::vector<std::string>& cameras);
   void applyAction(const Eigen::VectorXd& action) override;
-  int substepsPerEnvStep() const override { return 32; }  // 32 x 2.5 ms = 80 ms
+  int substepsPerEnvStep() const override { return 10; }  // 10 x 8 ms = 80 ms
   Eigen::VectorXd proprio() const override;
   std::vector<Eigen::Vector3d> markerPoints() const override;
   Eigen::VectorXd objectState() const override;
   /// Arm at its start configuration plus a seeded perturbation of up to 0.05 rad per joint.
   void resetRobot(std::mt19937_64& rng);
   Eigen::Isometry3d tcp() const { return robot_->tcpPose(*world_); }
-  /// Expert action: joint targets that move the tcp towards `goal` (world frame) by at most
-  /// `max_step` m and `max_turn` rad this step, fingers at `finger` m each.
-  Eigen::VectorXd expertMove(const Eigen::Isometry3d& goal, double finger, double max_step = 0.05,
-                             double max_turn = 0.3) const;
+  /// Expert action: arm joint targets moved towards the inverse-kinematics solution of tcp pose
+  /// `goal` (world frame) by at most `max_joint_step` rad per joint, fingers at `finger` m each.
+  /// The solution is seeded with the start pose turned towards the goal, so that it stays on one
+  /// branch whatever the arm's current pose.
+  Eigen::VectorXd expertMove(const Eigen::Isometry3d& goal, double finger, double max_joint_step = 0.12) const;
 
   /// A joint of the kitchen: body index, link index, its range and the task goal value.
   struct Joint {

@@ -29,8 +29,8 @@ Eigen::Isometry3d MicroOpenTask::handleGrasp(double angle) const {
   const Eigen::Vector3d along = door.linear() * Eigen::Vector3d(1, 0, 0);     // across the door
   Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
   g.linear().col(2) = -out;               // approach into the door
-  g.linear().col(1) = along;              // fingers close across the vertical bar
-  g.linear().col(0) = along.cross(-out);
+  g.linear().col(1) = -along;             // fingers close across the vertical bar
+  g.linear().col(0) = along.cross(out);   // points down: the wrist pose the arm reaches
   g.translation() = door * handle_in_door_;
   return g;
 }
@@ -43,14 +43,19 @@ Eigen::VectorXd MicroOpenTask::expertAction() {
   const double opening = robot_->gripperOpening(*world_);
   const Eigen::Vector3d out = -grasp.linear().col(2);
   if (to_handle < 0.02 && opening < 0.03) {  // holding the handle: swing the door along its arc
-    return expertMove(handleGrasp(std::max(angle - 0.15, kGoal)), 0.0, 0.08);
+    return expertMove(handleGrasp(std::max(angle - 0.15, kGoal)), 0.0);
   }
   if (to_handle < 0.012) return expertMove(grasp, 0.0);  // close on the handle
+  // On the approach line (along `out` through the handle)? Then slide in a few cm at a time.
+  const Eigen::Vector3d rel = t.translation() - grasp.translation();
+  const double along = rel.dot(out);
+  if ((rel - along * out).norm() < 0.02 && along > -0.01) {
+    Eigen::Isometry3d in = grasp;
+    in.translation() += std::max(0.0, along - 0.03) * out;
+    return expertMove(in, Robot::kFingerTravel);
+  }
   Eigen::Isometry3d pre = grasp;
   pre.translation() += 0.08 * out;
-  const double to_pre_line = (t.translation() - grasp.translation()).cross(out).norm();
-  if (to_pre_line < 0.015 && (t.translation() - grasp.translation()).dot(out) > -0.01)
-    return expertMove(grasp, Robot::kFingerTravel, 0.03);  // in along the approach line
   return expertMove(pre, Robot::kFingerTravel);
 }
 

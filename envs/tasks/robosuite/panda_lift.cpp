@@ -44,21 +44,27 @@ Eigen::VectorXd PandaLiftTask::expertAction() {
                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())).toRotationMatrix();
   const Eigen::Vector3d cp = c.translation();
   const Eigen::Vector3d tp = t.translation();
+  const double xy = (tp.head<2>() - cp.head<2>()).norm();
+  const double dz = tp.z() - cp.z();
   const double opening = robot_->gripperOpening(*world_);
-  const bool at_cube = (tp - cp).norm() < 0.012;
-  const bool held = at_cube && opening < 2 * kHalf + 0.004;
-  if (held || (cp.z() > kTableTop + kHalf + 0.01 && opening < 2 * kHalf + 0.004)) {
-    goal.translation() = Eigen::Vector3d(cp.x(), cp.y(), kTableTop + 0.2);  // lift
-    return expertMove(goal, 0.4, kGripClose);
+  if (opening < 2 * kHalf + 0.006 && xy < 0.03 && std::abs(dz) < 0.04) {
+    goal.linear() = t.linear();  // holding it: keep the grip's orientation
+    goal.translation() = Eigen::Vector3d(cp.x(), cp.y(), kTableTop + 0.2);
+    if (opening > 2 * kHalf + 0.0015) goal.translation() = tp;  // still squeezing: wait
+    return expertMove(goal, 0.4, kGripClose, 0.6);                // lift
   }
-  if (at_cube) {
-    goal.translation() = cp;  // close on it
+  if (xy < 0.008 && std::abs(dz) < 0.012) {
+    goal.translation() = cp;  // around it: close
     return expertMove(goal, 0.4, kGripClose);
   }
   const Eigen::AngleAxisd rot_err(goal.linear() * t.linear().transpose());
-  if (aboveWithin(tp, cp, 0.008) && rot_err.angle() < 0.1) {
-    goal.translation() = cp;  // descend, slowly near the cube
+  if (xy < 0.008 && rot_err.angle() < 0.1) {
+    goal.translation() = cp;  // aligned above it: descend, slowly
     return expertMove(goal, 0.4, kGripOpen, 0.4);
+  }
+  if (dz < 0.04 && xy > 0.012) {
+    goal.translation() = Eigen::Vector3d(tp.x(), tp.y(), cp.z() + 0.08);  // low but off: rise first
+    return expertMove(goal, 0.4, kGripOpen);
   }
   goal.translation() = Eigen::Vector3d(cp.x(), cp.y(), std::max(tp.z(), cp.z() + 0.06));  // above it
   return expertMove(goal, 0.4, kGripOpen);
