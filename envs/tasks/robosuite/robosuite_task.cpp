@@ -8,8 +8,8 @@ namespace mb {
 Camera roboSuiteAgentView() {
   Camera c;
   c.name = "agentview";
-  c.eye = Eigen::Vector3d(0.65, 0.0, 1.45);
-  c.target = Eigen::Vector3d(-0.15, 0.0, 0.85);
+  c.eye = Eigen::Vector3d(0.5, 0.0, 1.35);  // robosuite's agentview position
+  c.target = Eigen::Vector3d(-0.25, 0.0, 0.93);
   c.fovy_deg = 45;
   return c;
 }
