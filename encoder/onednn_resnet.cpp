@@ -5,6 +5,10 @@
 #if MB_HAVE_ONEDNN
 #include <oneapi/dnnl/dnnl.hpp>
 
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <list>
@@ -19,12 +23,13 @@ namespace mb {
 
 bool onednnAvailable() { return false; }
 std::string onednnIsa() { return "none"; }
+double onednnGemmGflops(Precision, int, int, double) { return 0; }
 struct OneDnnResNet::Impl {};
 OneDnnResNet::OneDnnResNet(FoldedResNet, Precision) {
   throw std::runtime_error("this build has no oneDNN engine (libdnnl-dev was not found at configure time)");
 }
 OneDnnResNet::~OneDnnResNet() = default;
-void OneDnnResNet::forward(const ImagesView&, float*) {}
+void OneDnnResNet::forward(const ImagesView&, float*, int) {}
 
 #else
 
@@ -79,6 +84,32 @@ std::string onednnIsa() {
     case dnnl::cpu_isa::avx512_core_amx: return "avx512_core_amx";
     default: return "other";
   }
+}
+
+double onednnGemmGflops(Precision precision, int threads, int n, double min_seconds) {
+  omp_set_num_threads(std::max(1, threads));
+  dnnl::engine eng(dnnl::engine::kind::cpu, 0);
+  dnnl::stream strm(eng);
+  const dt t = precision == Precision::bf16 ? dt::bf16 : dt::f32;
+  memory::desc a({n, n}, t, tag::ab), b({n, n}, t, tag::any), c({n, n}, t, tag::ab);
+  dnnl::matmul::primitive_desc pd(dnnl::matmul::desc(a, b, c), eng);
+  memory ma(a, eng), mb(pd.weights_desc(), eng), mc(c, eng);
+  std::memset(ma.get_data_handle(), 0, a.get_size());
+  std::memset(mb.get_data_handle(), 0, pd.weights_desc().get_size());
+  dnnl::matmul mm(pd);
+  const std::unordered_map<int, memory> args{{DNNL_ARG_SRC, ma}, {DNNL_ARG_WEIGHTS, mb}, {DNNL_ARG_DST, mc}};
+  mm.execute(strm, args);
+  strm.wait();
+  int reps = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double elapsed = 0;
+  do {
+    mm.execute(strm, args);
+    strm.wait();
+    ++reps;
+    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  } while (elapsed < min_seconds);
+  return 2.0 * n * n * double(n) * reps / elapsed / 1e9;
 }
 
 struct OneDnnResNet::Impl {
@@ -335,7 +366,9 @@ OneDnnResNet::OneDnnResNet(FoldedResNet net, Precision precision)
     : impl_(std::make_unique<Impl>(std::move(net), precision)) {}
 OneDnnResNet::~OneDnnResNet() = default;
 
-void OneDnnResNet::forward(const ImagesView& images, float* out) {
+void OneDnnResNet::forward(const ImagesView& images, float* out, int threads) {
+  // oneDNN parallelizes with OpenMP over the calling thread's team size.
+  omp_set_num_threads(std::max(1, threads));
   try {
     impl_->forward(images, out);
   } catch (const dnnl::error& e) {

@@ -48,8 +48,12 @@ bool onednnAvailable();
 /// The instruction set oneDNN dispatches to on this CPU (e.g. "avx512_core_bf16"), or "none".
 std::string onednnIsa();
 
-/// Runs a FoldedResNet with oneDNN on the CPU; one compiled plan per (batch, height, width) seen.
-/// Not thread-safe: use one instance per thread. Uses the calling thread's OpenMP thread count.
+/// GFLOP/s of an n x n x n oneDNN matmul (fp32 or bf16 inputs, fp32 accumulation) on `threads`
+/// threads over at least `min_seconds`; 0 when the build lacks oneDNN.
+double onednnGemmGflops(Precision precision, int threads, int n = 2048, double min_seconds = 1.0);
+
+/// Runs a FoldedResNet with oneDNN on the CPU; one compiled plan per (batch, height, width) seen
+/// (the last four are kept). Not thread-safe: use one instance per thread.
 class OneDnnResNet {
  public:
   /// Compiles nothing yet; throws std::runtime_error when the build lacks oneDNN.
@@ -58,8 +62,8 @@ class OneDnnResNet {
   OneDnnResNet(const OneDnnResNet&) = delete;
   OneDnnResNet& operator=(const OneDnnResNet&) = delete;
   /// Embeds images (count x H x W x 3 uint8, already at the network's input size) into `out`,
-  /// count x outputDim() floats, row-major.
-  void forward(const ImagesView& images, float* out);
+  /// count x outputDim() floats, row-major, on `threads` OpenMP threads (set for the calling thread).
+  void forward(const ImagesView& images, float* out, int threads);
 
  private:
   struct Impl;

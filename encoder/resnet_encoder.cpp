@@ -168,7 +168,7 @@ class ResNetEncoder final : public Encoder {
       }
       float* dst = out.values.data() + begin * out.dim;
       if (engine_) {
-        engine_->forward(chunk, dst);
+        engine_->forward(chunk, dst, opts_.threads);
       } else {
         forwardLibtorch(chunk, dst);
       }

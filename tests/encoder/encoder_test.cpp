@@ -49,6 +49,8 @@ struct FormatCase {
   std::int64_t dim;
 };
 
+void PrintTo(const FormatCase& c, std::ostream* os) { *os << c.file; }
+
 class Import : public ::testing::TestWithParam<FormatCase> {};
 
 TEST_P(Import, MatchesTorchvisionOnTheSameWeights) {
@@ -104,6 +106,8 @@ struct BadCase {
   std::string name, spec_format, file;
   std::vector<std::string> phrases;
 };
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
 
 class BadFile : public ::testing::TestWithParam<BadCase> {};
 

@@ -132,7 +132,7 @@ TEST_P(OneDnnEngine, MatchesNaiveImplementation) {
   for (Precision p : {Precision::fp32, Precision::bf16}) {
     OneDnnResNet engine(net, p);
     std::vector<float> out(static_cast<std::size_t>(n) * net.outputDim());
-    engine.forward({rgb.data(), n, h, w}, out.data());
+    engine.forward({rgb.data(), n, h, w}, out.data(), 2);
     for (int i = 0; i < n; ++i) {
       const auto want = reference(net, rgb.data() + static_cast<std::size_t>(i) * h * w * 3, h, w);
       for (int k = 0; k < net.outputDim(); ++k) {

@@ -1,0 +1,176 @@
+// Feature cache reuse and invalidation, .npy files, image folders, demonstration files and
+// `bench embed`.
+
+#include "encoder/feature_cache.h"
+#include "encoder/hash.h"
+#include "encoder/image_io.h"
+#include "encoder/npy.h"
+#include "fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace mb {
+namespace {
+
+namespace fs = std::filesystem;
+using test::fixtures;
+using test::testOptions;
+
+// A fresh folder under the fixtures, removed at the end of the test.
+struct TempDir {
+  std::string path;
+  explicit TempDir(const std::string& name) {
+    path = fixtures().file(name + "_" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+TEST(Hasher, DependsOnBytesNotOnSplits) {
+  Hasher a, b, c;
+  a.update("abcdefghijklmnopq", 17);
+  b.update("abc", 3);
+  b.update("defghijklm", 10);
+  b.update("nopq", 4);
+  c.update("abcdefghijklmnopr", 17);
+  EXPECT_EQ(a.hex(), b.hex());
+  EXPECT_NE(a.hex(), c.hex());
+  EXPECT_EQ(a.hex().size(), 32u);
+}
+
+TEST(FeatureCache, ReusesAndInvalidates) {
+  TempDir dir("cache");
+  FeatureCache cache(dir.path);
+  auto enc = makeEncoder("resnet18:random@32", testOptions());
+  const ImagesView images = fixtures().images.view();
+  const Features first = cache.getOrCompute(*enc, images);
+  EXPECT_EQ(cache.misses(), 1);
+  const Features again = cache.getOrCompute(*enc, images);
+  EXPECT_EQ(cache.hits(), 1);
+  EXPECT_EQ(test::maxAbsDiff(first, again), 0.0);
+  EXPECT_EQ(test::maxAbsDiff(first, enc->encode(images)), 0.0);
+
+  // Another image set, precision, input size or weights: new entries.
+  cache.getOrCompute(*enc, images.slice(0, 1));
+  cache.getOrCompute(*makeEncoder("resnet18:random@32", testOptions(Backend::automatic, Precision::bf16)), images);
+  cache.getOrCompute(*makeEncoder("resnet18:random@40", testOptions()), images);
+  cache.getOrCompute(*makeEncoder("resnet18:random:1@32", testOptions()), images);
+  EXPECT_EQ(cache.misses(), 5);
+  EXPECT_EQ(cache.hits(), 1);
+
+  // A new cache object on the same folder reuses the entries.
+  FeatureCache reopened(dir.path);
+  EXPECT_EQ(test::maxAbsDiff(reopened.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(reopened.hits(), 1);
+}
+
+TEST(FeatureCache, DetectsDamagedEntries) {
+  TempDir dir("cache_damage");
+  FeatureCache cache(dir.path);
+  auto enc = makeEncoder("resnet18:random@32", testOptions());
+  const ImagesView images = fixtures().images.view();
+  const Features first = cache.getOrCompute(*enc, images);
+  const std::string entry = cache.path(FeatureCache::key(*enc, images));
+  ASSERT_TRUE(fs::exists(entry));
+
+  {  // flip one feature byte
+    std::fstream f(entry, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(fs::file_size(entry) - 7));
+    f.put('\x5a');
+  }
+  EXPECT_EQ(test::maxAbsDiff(cache.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(cache.damaged(), 1);
+  EXPECT_EQ(test::maxAbsDiff(cache.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(cache.hits(), 1);  // the rewritten entry is good again
+
+  fs::resize_file(entry, fs::file_size(entry) / 2);  // truncate
+  EXPECT_EQ(test::maxAbsDiff(cache.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(cache.damaged(), 2);
+  std::ofstream(entry, std::ios::trunc) << "garbage";
+  EXPECT_EQ(test::maxAbsDiff(cache.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(cache.damaged(), 3);
+}
+
+TEST(Npy, NumPyReadsWhatWeWrite) {
+  TempDir dir("npy");
+  Features f;
+  f.rows = 3;
+  f.dim = 5;
+  for (int i = 0; i < 15; ++i) f.values.push_back(0.5f * i - 1);
+  const std::string path = dir.path + "/x.npy";
+  writeNpy(path, f);
+  EXPECT_EQ(test::maxAbsDiff(readNpy(path), f), 0.0);
+  std::string out;
+  ASSERT_EQ(test::run(test::python() + " -c \"import numpy as np; a = np.load('" + path +
+                          "'); print(a.dtype, a.shape, a[2, 4])\"",
+                      &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("float32 (3, 5) 6.0"), std::string::npos) << out;
+  std::ofstream(dir.path + "/bad.npy") << "not numpy";
+  EXPECT_THROW(readNpy(dir.path + "/bad.npy"), std::runtime_error);
+}
+
+TEST(ImageIo, FolderInNameOrder) {
+  const auto files = listImageFiles(fixtures().file("pngs"));
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_LT(files[0], files[1]);
+  const Images im = loadImageFiles(files);
+  EXPECT_EQ(im.count, 2);
+  EXPECT_EQ(im.pixels, fixtures().images.pixels);  // PNG is lossless
+  EXPECT_EQ(loadImageFiles(files, 32).width, 32);
+  EXPECT_THROW(listImageFiles(fixtures().file("nope")), std::runtime_error);
+}
+
+TEST(ImageIo, DemonstrationFile) {
+  const std::string path = fixtures().file("demos.hdf5");
+  EXPECT_EQ(demoNames(path), (std::vector<std::string>{"demo_0", "demo_5"}));
+  EXPECT_EQ(demoCameras(path), (std::vector<std::string>{"agentview", "eye_in_hand"}));
+  const Images a = loadDemoImages(path, "demo_0", "agentview"), b = loadDemoImages(path, "demo_5", "agentview");
+  ASSERT_EQ(a.count + b.count, 2);
+  std::vector<std::uint8_t> both = a.pixels;
+  both.insert(both.end(), b.pixels.begin(), b.pixels.end());
+  EXPECT_EQ(both, fixtures().images.pixels);
+  try {
+    loadDemoImages(path, "demo_0", "joint_pos");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("demo_0/obs/joint_pos_image"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(demoNames(fixtures().file("imagenet18.pth")), std::runtime_error);
+}
+
+TEST(BenchEmbed, FolderAndDemonstrationFileGiveTheEncodersFeatures) {
+  TempDir dir("embed");
+  const std::string spec = "imagenet=" + fixtures().file("imagenet18.pth") + "@64";
+  const std::string bench = std::string(MB_BENCH_EXE) + " embed --threads 2 --encoder " + spec;
+  std::string out;
+  ASSERT_EQ(test::run(bench + " --images " + fixtures().file("pngs") + " --out " + dir.path + "/a.npy", &out), 0) << out;
+  ASSERT_EQ(test::run(bench + " --images " + fixtures().file("demos.hdf5") + " --camera agentview --cache " + dir.path +
+                          "/cache --out " + dir.path + "/b.npy",
+                      &out),
+            0)
+      << out;
+  const Features want = readNpy(fixtures().file("imagenet18_ref.npy"));  // torchvision on the same images
+  EXPECT_LE(test::maxAbsDiff(readNpy(dir.path + "/a.npy"), want), 1e-4);
+  EXPECT_LE(test::maxAbsDiff(readNpy(dir.path + "/b.npy"), want), 1e-4);
+
+  // Several cameras and no --camera, a bad checkpoint: exit status 1 with a clear message.
+  EXPECT_EQ(test::run(bench + " --images " + fixtures().file("demos.hdf5") + " --out " + dir.path + "/c.npy", &out), 1);
+  EXPECT_NE(out.find("--camera"), std::string::npos) << out;
+  EXPECT_EQ(test::run(std::string(MB_BENCH_EXE) + " embed --encoder imagenet=" + fixtures().file("bad_truncated.pth") +
+                          " --images " + fixtures().file("pngs") + " --out " + dir.path + "/d.npy",
+                      &out),
+            1);
+  EXPECT_NE(out.find("bad_truncated.pth"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace mb
