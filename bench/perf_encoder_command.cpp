@@ -131,20 +131,6 @@ double time_encoder(Encoder& enc, const Images& im, double min_time) {
   return static_cast<double>(im.count) / best;
 }
 
-double min_cosine(const Features& a, const Features& b) {
-  double worst = 1;
-  for (std::int64_t r = 0; r < a.rows; ++r) {
-    double ab = 0, aa = 0, bb = 0;
-    for (std::int64_t k = 0; k < a.dim; ++k) {
-      ab += double(a.row(r)[k]) * b.row(r)[k];
-      aa += double(a.row(r)[k]) * a.row(r)[k];
-      bb += double(b.row(r)[k]) * b.row(r)[k];
-    }
-    worst = std::min(worst, ab / std::sqrt(aa * bb + 1e-30));
-  }
-  return worst;
-}
-
 void run(const PerfEncoderArgs& args) {
   namespace fs = std::filesystem;
   const int threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -246,7 +232,7 @@ void run(const PerfEncoderArgs& args) {
     for (int s : args.sizes) {
       const std::string a = std::to_string(d) + "/" + std::to_string(s) + "/fp32", b = std::to_string(d) + "/" + std::to_string(s) + "/bf16";
       if (outputs.count(a) && outputs.count(b)) {
-        std::printf("bf16 vs fp32 embeddings, resnet%d@%d (random weights): min cosine %.5f\n", d, s, min_cosine(outputs[a], outputs[b]));
+        std::printf("bf16 vs fp32 embeddings, resnet%d@%d (random weights): min cosine %.5f\n", d, s, minRowCosine(outputs[a], outputs[b]));
       }
     }
 }

@@ -30,6 +30,7 @@ message(STATUS "encoder: oneDNN engine ${MB_ENCODER_ONEDNN}")
 add_library(encoder STATIC
   checkpoint.cpp
   feature_cache.cpp
+  features.cpp
   hash.cpp
   image_io.cpp
   npy.cpp

@@ -36,6 +36,13 @@ struct Features {
   const float* row(std::int64_t i) const { return values.data() + i * dim; }
 };
 
+/// The smallest cosine similarity between corresponding rows of `a` and `b` (-2 when their shapes
+/// differ); 1 means every pair points the same way.
+double minRowCosine(const Features& a, const Features& b);
+
+/// The largest absolute difference between corresponding values (infinity when shapes differ).
+double maxAbsDifference(const Features& a, const Features& b);
+
 /// Numeric precision of the encoder's forward pass. fp32 is the reference (parity) path; bf16 runs
 /// convolutions in bfloat16 with fp32 accumulation and fp32 output features.
 enum class Precision { fp32, bf16 };

@@ -14,11 +14,6 @@
 namespace mb {
 namespace fs = std::filesystem;
 
-ImagesView ImagesView::slice(std::int64_t begin, std::int64_t n) const {
-  if (begin < 0 || n < 0 || begin + n > count) throw std::out_of_range("ImagesView::slice out of range");
-  return {data + begin * imageBytes(), n, height, width};
-}
-
 std::vector<std::string> listImageFiles(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw std::runtime_error("image folder " + dir + ": not a folder");

@@ -10,6 +10,7 @@
 
 #include <dlfcn.h>
 
+#include <cstdio>
 #include <fstream>
 #include <regex>
 #include <stdexcept>
@@ -126,6 +127,12 @@ class ResNetEncoder final : public Encoder {
     if (!cuda && opts_.backend != Backend::libtorch && onednnAvailable()) {
       engine_ = std::make_unique<OneDnnResNet>(fold(model_, head_w_, head_b_), opts_.precision);
       backend_ = "onednn/cpu";
+      const std::string isa = onednnIsa();
+      if (opts_.precision == Precision::bf16 && isa != "avx512_core_bf16" && isa != "avx512_core_amx") {
+        static bool warned = false;
+        if (!warned) std::fprintf(stderr, "encoder: warning: bf16 on a CPU without AVX512-BF16/AMX (%s) is emulated and slow\n", isa.c_str());
+        warned = true;
+      }
     } else {
       device_ = cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
       backend_ = cuda ? "libtorch/cuda" : "libtorch/cpu";

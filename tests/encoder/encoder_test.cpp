@@ -25,20 +25,20 @@ TEST_P(Parity, ResNet50MatchesTorchvisionInFp32) {
   EXPECT_EQ(enc->inputSize(), 64);
   const Features f = enc->encode(fixtures().images.view());
   ASSERT_EQ(f.rows, 2);
-  EXPECT_LE(test::maxAbsDiff(f, reference("imagenet50")), 1e-4) << enc->backendName();
+  EXPECT_LE(maxAbsDifference(f, reference("imagenet50")), 1e-4) << enc->backendName();
 }
 
 TEST_P(Parity, ResNet18MatchesTorchvisionInFp32) {
   auto enc = makeEncoder("imagenet=" + fixtures().file("imagenet18.pth") + "@64", testOptions(GetParam()));
   EXPECT_EQ(enc->embeddingSize(), 512);
-  EXPECT_LE(test::maxAbsDiff(enc->encode(fixtures().images.view()), reference("imagenet18")), 1e-4);
+  EXPECT_LE(maxAbsDifference(enc->encode(fixtures().images.view()), reference("imagenet18")), 1e-4);
 }
 
 TEST_P(Parity, Bf16StaysWithinCosine0999OfFp32) {
   const std::string spec = "imagenet=" + fixtures().file("imagenet50.pth") + "@64";
   const Features fp32 = makeEncoder(spec, testOptions(GetParam()))->encode(fixtures().images.view());
   const Features bf16 = makeEncoder(spec, testOptions(GetParam(), Precision::bf16))->encode(fixtures().images.view());
-  EXPECT_GE(test::minCosine(fp32, bf16), 0.999);
+  EXPECT_GE(minRowCosine(fp32, bf16), 0.999);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Parity, ::testing::Values(Backend::automatic, Backend::libtorch),
@@ -59,7 +59,7 @@ TEST_P(Import, MatchesTorchvisionOnTheSameWeights) {
   EXPECT_EQ(enc->name(), c.format);
   EXPECT_EQ(enc->embeddingSize(), c.dim);
   enc = makeEncoder(c.format + "=" + fixtures().file(c.file) + "@64", testOptions());
-  EXPECT_LE(test::maxAbsDiff(enc->encode(fixtures().images.view()), reference(c.format)), 1e-4);
+  EXPECT_LE(maxAbsDifference(enc->encode(fixtures().images.view()), reference(c.format)), 1e-4);
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, Import,
@@ -81,7 +81,7 @@ TEST(Import, SavedProjectCheckpointRoundTrips) {
   auto b = makeEncoder("motion=" + path, testOptions());
   EXPECT_EQ(b->inputSize(), 48);
   EXPECT_EQ(a->fingerprint(), b->fingerprint());
-  EXPECT_EQ(test::maxAbsDiff(a->encode(fixtures().images.view()), b->encode(fixtures().images.view())), 0.0);
+  EXPECT_EQ(maxAbsDifference(a->encode(fixtures().images.view()), b->encode(fixtures().images.view())), 0.0);
   std::string out;
   EXPECT_EQ(test::run(test::python() + " -c \"import torch; d = torch.load('" + path +
                           "'); print(d['arch'], d['input_size'], len(d['backbone']))\"",
@@ -150,8 +150,8 @@ TEST(Determinism, SameFeaturesOnEveryRunAndInstance) {
     auto a = makeEncoder("resnet18:random@64", testOptions(Backend::automatic, p));
     auto b = makeEncoder("resnet18:random@64", testOptions(Backend::automatic, p));
     const Features first = a->encode(fixtures().images.view());
-    EXPECT_EQ(test::maxAbsDiff(first, a->encode(fixtures().images.view())), 0.0) << to_string(p);
-    EXPECT_EQ(test::maxAbsDiff(first, b->encode(fixtures().images.view())), 0.0) << to_string(p);
+    EXPECT_EQ(maxAbsDifference(first, a->encode(fixtures().images.view())), 0.0) << to_string(p);
+    EXPECT_EQ(maxAbsDifference(first, b->encode(fixtures().images.view())), 0.0) << to_string(p);
     EXPECT_EQ(a->fingerprint(), b->fingerprint());
   }
 }
@@ -161,7 +161,7 @@ TEST(Determinism, BatchSizeDoesNotChangeFeatures) {
   one.batch_size = 1;
   const Features a = makeEncoder("resnet18:random@64", one)->encode(fixtures().images.view());
   const Features b = makeEncoder("resnet18:random@64", testOptions())->encode(fixtures().images.view());
-  EXPECT_LE(test::maxAbsDiff(a, b), 1e-4);
+  EXPECT_LE(maxAbsDifference(a, b), 1e-4);
 }
 
 TEST(Fingerprint, ChangesWithWeightsPrecisionAndInputSize) {

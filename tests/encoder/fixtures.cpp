@@ -108,28 +108,6 @@ const EncoderFixtures& fixtures() {
   return f;
 }
 
-double maxAbsDiff(const Features& a, const Features& b) {
-  if (a.rows != b.rows || a.dim != b.dim) return std::numeric_limits<double>::infinity();
-  double m = 0;
-  for (std::size_t i = 0; i < a.values.size(); ++i) m = std::max(m, std::abs(double(a.values[i]) - b.values[i]));
-  return m;
-}
-
-double minCosine(const Features& a, const Features& b) {
-  if (a.rows != b.rows || a.dim != b.dim) return -2;
-  double worst = 1;
-  for (std::int64_t r = 0; r < a.rows; ++r) {
-    double ab = 0, aa = 0, bb = 0;
-    for (std::int64_t k = 0; k < a.dim; ++k) {
-      ab += double(a.row(r)[k]) * b.row(r)[k];
-      aa += double(a.row(r)[k]) * a.row(r)[k];
-      bb += double(b.row(r)[k]) * b.row(r)[k];
-    }
-    worst = std::min(worst, ab / std::sqrt(aa * bb + 1e-30));
-  }
-  return worst;
-}
-
 EncoderOptions testOptions(Backend backend, Precision precision) {
   EncoderOptions o;
   o.threads = 2;

@@ -27,12 +27,6 @@ std::string python();
 /// Runs a shell command, returning its exit status; stdout and stderr go to `output` when given.
 int run(const std::string& command, std::string* output = nullptr);
 
-/// Largest absolute difference between two feature sets of the same shape (infinity otherwise).
-double maxAbsDiff(const Features& a, const Features& b);
-
-/// Smallest cosine similarity between corresponding rows.
-double minCosine(const Features& a, const Features& b);
-
 /// Options used throughout the tests: 2 threads, fp32, the given backend.
 EncoderOptions testOptions(Backend backend = Backend::automatic, Precision precision = Precision::fp32);
 

@@ -54,8 +54,8 @@ TEST(FeatureCache, ReusesAndInvalidates) {
   EXPECT_EQ(cache.misses(), 1);
   const Features again = cache.getOrCompute(*enc, images);
   EXPECT_EQ(cache.hits(), 1);
-  EXPECT_EQ(test::maxAbsDiff(first, again), 0.0);
-  EXPECT_EQ(test::maxAbsDiff(first, enc->encode(images)), 0.0);
+  EXPECT_EQ(maxAbsDifference(first, again), 0.0);
+  EXPECT_EQ(maxAbsDifference(first, enc->encode(images)), 0.0);
 
   // Another image set, precision, input size or weights: new entries.
   cache.getOrCompute(*enc, images.slice(0, 1));
@@ -67,7 +67,7 @@ TEST(FeatureCache, ReusesAndInvalidates) {
 
   // A new cache object on the same folder reuses the entries.
   FeatureCache reopened(dir.path);
-  EXPECT_EQ(test::maxAbsDiff(reopened.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(maxAbsDifference(reopened.getOrCompute(*enc, images), first), 0.0);
   EXPECT_EQ(reopened.hits(), 1);
 }
 
@@ -85,16 +85,16 @@ TEST(FeatureCache, DetectsDamagedEntries) {
     f.seekp(static_cast<std::streamoff>(fs::file_size(entry) - 7));
     f.put('\x5a');
   }
-  EXPECT_EQ(test::maxAbsDiff(cache.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(maxAbsDifference(cache.getOrCompute(*enc, images), first), 0.0);
   EXPECT_EQ(cache.damaged(), 1);
-  EXPECT_EQ(test::maxAbsDiff(cache.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(maxAbsDifference(cache.getOrCompute(*enc, images), first), 0.0);
   EXPECT_EQ(cache.hits(), 1);  // the rewritten entry is good again
 
   fs::resize_file(entry, fs::file_size(entry) / 2);  // truncate
-  EXPECT_EQ(test::maxAbsDiff(cache.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(maxAbsDifference(cache.getOrCompute(*enc, images), first), 0.0);
   EXPECT_EQ(cache.damaged(), 2);
   std::ofstream(entry, std::ios::trunc) << "garbage";
-  EXPECT_EQ(test::maxAbsDiff(cache.getOrCompute(*enc, images), first), 0.0);
+  EXPECT_EQ(maxAbsDifference(cache.getOrCompute(*enc, images), first), 0.0);
   EXPECT_EQ(cache.damaged(), 3);
 }
 
@@ -106,7 +106,7 @@ TEST(Npy, NumPyReadsWhatWeWrite) {
   for (int i = 0; i < 15; ++i) f.values.push_back(0.5f * i - 1);
   const std::string path = dir.path + "/x.npy";
   writeNpy(path, f);
-  EXPECT_EQ(test::maxAbsDiff(readNpy(path), f), 0.0);
+  EXPECT_EQ(maxAbsDifference(readNpy(path), f), 0.0);
   std::string out;
   ASSERT_EQ(test::run(test::python() + " -c \"import numpy as np; a = np.load('" + path +
                           "'); print(a.dtype, a.shape, a[2, 4])\"",
@@ -159,8 +159,8 @@ TEST(BenchEmbed, FolderAndDemonstrationFileGiveTheEncodersFeatures) {
             0)
       << out;
   const Features want = readNpy(fixtures().file("imagenet18_ref.npy"));  // torchvision on the same images
-  EXPECT_LE(test::maxAbsDiff(readNpy(dir.path + "/a.npy"), want), 1e-4);
-  EXPECT_LE(test::maxAbsDiff(readNpy(dir.path + "/b.npy"), want), 1e-4);
+  EXPECT_LE(maxAbsDifference(readNpy(dir.path + "/a.npy"), want), 1e-4);
+  EXPECT_LE(maxAbsDifference(readNpy(dir.path + "/b.npy"), want), 1e-4);
 
   // Several cameras and no --camera, a bad checkpoint: exit status 1 with a clear message.
   EXPECT_EQ(test::run(bench + " --images " + fixtures().file("demos.hdf5") + " --out " + dir.path + "/c.npy", &out), 1);
