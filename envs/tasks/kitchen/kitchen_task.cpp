@@ -1,7 +1,6 @@
 #include "envs/tasks/kitchen/kitchen_task.h"
 
 #include "envs/physics/asset_path.h"
-#include "envs/physics/urdf_loader.h"
 #include "envs/tasks/parts.h"
 #include "envs/tasks/samplers.h"
 
@@ -50,19 +49,15 @@ KitchenTask::KitchenTask(const std::string& id, int horizon, const std::vector<s
   rc.urdf = assetPath("robots/panda.urdf");
   rc.base_pose = poseXYZYaw(0, 0, 0, M_PI / 2);
   rc.home.resize(7);
-  rc.home << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;  // Panda's ready pose as IK seed; the start pose is solved below
-  {
-    // Start: tcp 0.3 m above the counter in front of the stove, gripper pointing down.
-    BodyModel panda = loadUrdf(rc.urdf, true);
-    KinematicChain chain(panda, "tcp");
-    Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
-    start.linear() = rc.base_pose.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    start.translation() = Eigen::Vector3d(0.0, 0.4, 0.3);
-    IkOptions o;
-    o.iterations = 300;
-    rc.home = solveIk(chain, rc.base_pose.inverse() * start, rc.home, true, o);
-  }
+  rc.home << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;  // Panda's ready pose, the IK seed below
   robot_ = std::make_unique<Robot>(*scene, rc);
+  // Start: tcp 0.3 m above the counter in front of the stove, gripper pointing down.
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  start.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // base frame
+  start.translation() = Eigen::Vector3d(0.4, 0.0, 0.3);                                       // base frame
+  IkOptions o;
+  o.iterations = 300;
+  home_ = solveIk(robot_->chain(), start, rc.home, true, o);
   controller_ = std::make_unique<JointPositionController>(*robot_);
   std::vector<Camera> cams;
   for (const auto& name : {"left_cap2", "right_cap2"}) cams.push_back(kitchenCamera(name));
@@ -83,7 +78,7 @@ KitchenTask::Joint KitchenTask::joint(const std::string& body, const std::string
 }
 
 void KitchenTask::resetRobot(std::mt19937_64& rng) {
-  Eigen::VectorXd q = robot_->config().home;
+  Eigen::VectorXd q = home_;
   for (int i = 0; i < 7; ++i) q[i] += sampleUniform(rng, -0.05, 0.05);
   robot_->resetArm(*world_, q);
 }
@@ -112,7 +107,7 @@ Eigen::VectorXd KitchenTask::expertMove(const Eigen::Isometry3d& goal, double fi
   Eigen::VectorXd solution;
   double best = 1e9;
   for (double wrist : {0.0, M_PI / 2, -M_PI / 2}) {
-    Eigen::VectorXd seed = robot_->config().home;
+    Eigen::VectorXd seed = home_;
     seed[0] = std::atan2(in_base.translation().y(), in_base.translation().x());
     seed[6] += wrist;
     IkOptions o;

@@ -39,6 +39,7 @@ class KitchenTask : public Task {
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<JointPositionController> controller_;
   std::vector<Joint> joints_;  ///< every articulated kitchen joint, reported in objectState
+  Eigen::VectorXd home_;       ///< start arm joints (rad) before the seeded perturbation
 };
 
 }  // namespace mb
