@@ -324,18 +324,21 @@ struct OneDnnResNet::Impl {
   void forward(const ImagesView& images, float* out) {
     const int n = static_cast<int>(images.count), h = static_cast<int>(images.height), w = static_cast<int>(images.width);
     Plan& plan = planFor(n, h, w);
-    // Normalize into the NHWC input, (u / 255 - mean) / std as torchvision does.
-    const std::size_t total = static_cast<std::size_t>(images.count) * images.imageBytes();
-    const std::uint8_t* src = images.data;
-    if (precision == Precision::bf16) {
-      auto* dst = static_cast<std::uint16_t*>(plan.input.ptr);
-      for (std::size_t i = 0; i < total; i += 3) {
-        for (int c = 0; c < 3; ++c) dst[i + c] = to_bf16((static_cast<float>(src[i + c]) / 255.f - net.mean[c]) / net.std[c]);
-      }
-    } else {
-      auto* dst = static_cast<float*>(plan.input.ptr);
-      for (std::size_t i = 0; i < total; i += 3) {
-        for (int c = 0; c < 3; ++c) dst[i + c] = (static_cast<float>(src[i + c]) / 255.f - net.mean[c]) / net.std[c];
+    // Normalize into the NHWC input: (u / 255 - mean) / std as torchvision does, per image in parallel.
+    const std::int64_t px = images.imageBytes();
+    const float* mean = net.mean.data();
+    const float* sd = net.std.data();
+#pragma omp parallel for
+    for (std::int64_t i = 0; i < images.count; ++i) {
+      const std::uint8_t* src = images.data + i * px;
+      if (precision == Precision::bf16) {
+        auto* dst = static_cast<std::uint16_t*>(plan.input.ptr) + i * px;
+        for (std::int64_t k = 0; k < px; k += 3)
+          for (int c = 0; c < 3; ++c) dst[k + c] = to_bf16((static_cast<float>(src[k + c]) / 255.f - mean[c]) / sd[c]);
+      } else {
+        auto* dst = static_cast<float*>(plan.input.ptr) + i * px;
+        for (std::int64_t k = 0; k < px; k += 3)
+          for (int c = 0; c < 3; ++c) dst[k + c] = (static_cast<float>(src[k + c]) / 255.f - mean[c]) / sd[c];
       }
     }
     for (auto& s : plan.steps) s.prim.execute(strm, s.args);

@@ -5,6 +5,8 @@
 #include <dlfcn.h>
 
 #include <chrono>
+#include <climits>
+#include <cstdlib>
 
 namespace mb {
 
@@ -58,8 +60,9 @@ double resnetGflopPerImage(int depth, int size) {
 std::string blasLibrary() {
   void* sym = dlsym(RTLD_DEFAULT, "sgemm_");
   Dl_info info;
-  if (sym && dladdr(sym, &info) && info.dli_fname) return info.dli_fname;
-  return "unknown";
+  if (!sym || !dladdr(sym, &info) || !info.dli_fname) return "unknown";
+  char resolved[PATH_MAX];
+  return realpath(info.dli_fname, resolved) ? resolved : info.dli_fname;
 }
 
 }  // namespace mb

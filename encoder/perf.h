@@ -16,8 +16,9 @@ double measureGemmGflops(Precision precision, int threads, int n = 2048, double 
 /// `depth` (18, 34, 50, 101, 152) on a size x size image; throws std::invalid_argument on other depths.
 double resnetGflopPerImage(int depth, int size);
 
-/// The file of the BLAS library that provides sgemm_ in this process (e.g. .../openblas-pthread/
-/// libblas.so.3), or "unknown".
+/// The file (symbolic links resolved) of the BLAS library that provides sgemm_ in this process,
+/// e.g. .../openblas-pthread/libblas.so.3 (OpenBLAS) or .../blas/libblas.so.3 (the slow reference
+/// BLAS), or "unknown".
 std::string blasLibrary();
 
 }  // namespace mb
