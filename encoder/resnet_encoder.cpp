@@ -177,7 +177,12 @@ class ResNetEncoder final : public Encoder {
       if (engine_) {
         engine_->forward(chunk, dst, opts_.threads);
       } else {
-        forwardLibtorch(chunk, dst);
+        try {
+          forwardLibtorch(chunk, dst);
+        } catch (const c10::Error& e) {
+          const std::string what = e.what();
+          throw std::runtime_error("encoder " + name_ + " (" + backend_ + "): " + what.substr(0, what.find('\n')));
+        }
       }
     }
     return out;
