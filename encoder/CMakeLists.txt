@@ -50,3 +50,7 @@ if(MB_ENCODER_ONEDNN)
 else()
   target_compile_definitions(encoder PRIVATE MB_HAVE_ONEDNN=0)
 endif()
+
+# Egocentric clip datasets for pretraining (no libtorch).
+add_subdirectory(datasets)
+target_link_libraries(encoder PUBLIC encoder_datasets)
