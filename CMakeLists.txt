@@ -49,6 +49,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/policy/CMakeLists.txt)
   add_subdirectory(policy)
 endif()
 add_subdirectory(bench)
+# bench synth renders synthetic clips (envs_synth needs the clip datasets of encoder/).
+target_link_libraries(bench PRIVATE envs_synth)
 
 include(CTest)
 if(BUILD_TESTING)
