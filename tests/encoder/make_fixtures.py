@@ -131,8 +131,12 @@ torch.save({"format": "motionbench-encoder", "version": 1, "arch": "resnet18", "
             "backbone": without_fc(mot.state_dict())}, os.path.join(out, "motion.pth"))
 ref("motion", features(mot))
 
-# Bad files, each wrong in one way.
-good = open(os.path.join(out, "imagenet18.pth"), "rb").read()
+# Bad files, each wrong in one way. Errors of the file itself are found before the keys are
+# matched, so those files hold only a few tensors (2 MB) to keep the fixtures small.
+small = collections.OrderedDict((k, v) for k, v in r18.state_dict().items()
+                                if k in ("conv1.weight", "bn1.weight", "layer1.0.conv1.weight", "layer4.0.conv2.weight"))
+torch.save(small, os.path.join(out, "small.pth"))
+good = open(os.path.join(out, "small.pth"), "rb").read()
 open(os.path.join(out, "bad_truncated.pth"), "wb").write(good[: len(good) // 2])
 open(os.path.join(out, "bad_tail_cut.pth"), "wb").write(good[:-100])
 corrupt = bytearray(good)
@@ -141,7 +145,10 @@ for i in range(len(good) // 2, len(good) // 2 + 64):
 open(os.path.join(out, "bad_corrupt.pth"), "wb").write(bytes(corrupt))
 open(os.path.join(out, "bad_empty.pth"), "wb").write(b"")
 open(os.path.join(out, "bad_garbage.pth"), "wb").write(np.random.RandomState(0).bytes(5000))
-torch.save(without_fc(r18.state_dict()), os.path.join(out, "bad_legacy.pth"), _use_new_zipfile_serialization=False)
+torch.save(small, os.path.join(out, "bad_legacy.pth"), _use_new_zipfile_serialization=False)
+sd = collections.OrderedDict(small)
+sd["layer1.0.conv1.weight"] = "not a tensor"
+torch.save(sd, os.path.join(out, "bad_value.pth"))
 sd = without_fc(r18.state_dict())
 sd["layer2.0.conv1.weight"] = torch.zeros(128, 64, 5, 5)
 torch.save(sd, os.path.join(out, "bad_shape.pth"))
@@ -151,9 +158,6 @@ torch.save(sd, os.path.join(out, "bad_missing.pth"))
 sd = without_fc(r18.state_dict())
 sd["layer4.1.extra.weight"] = torch.zeros(3)
 torch.save(sd, os.path.join(out, "bad_unexpected.pth"))
-sd = without_fc(r18.state_dict())
-sd["layer1.0.conv1.weight"] = "not a tensor"
-torch.save(sd, os.path.join(out, "bad_value.pth"))
 
 # A PNG folder (names sort in image order) and a demonstration file with two cameras.
 png_dir = os.path.join(out, "pngs")
