@@ -1,36 +1,22 @@
 // Broken assets reach the user as a clear error naming the file, with exit status 1: a copy of
 // assets/ with one URDF made malformed or one mesh removed is pointed to by MB_ASSETS.
 
+#include "bench_process.h"
+
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct BenchResult {
-  int status = -1;
-  std::string output;
-};
+using mb::testing::BenchRun;
 
-BenchResult benchWithAssets(const fs::path& assets, const std::string& args) {
-  const std::string command =
-      "MB_ASSETS='" + assets.string() + "' '" + std::string(MB_BENCH_EXE) + "' " + args + " 2>&1";
-  BenchResult run;
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) run.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+BenchRun benchWithAssets(const fs::path& assets, const std::string& args) {
+  return mb::testing::runBench(args, "MB_ASSETS='" + assets.string() + "' ");
 }
 
 class BrokenAssets : public ::testing::Test {
@@ -48,7 +34,7 @@ class BrokenAssets : public ::testing::Test {
 
 TEST_F(BrokenAssets, MalformedUrdfNamesTheFile) {
   std::ofstream(assets() / "objects" / "drawer.urdf") << "<robot name=\"drawer\"><link name=\"cabinet\">";
-  const BenchResult run = benchWithAssets(assets(), "render --task metaworld/drawer-close --out '" + (dir_ / "out").string() + "'");
+  const BenchRun run = benchWithAssets(assets(), "render --task metaworld/drawer-close --out '" + (dir_ / "out").string() + "'");
   EXPECT_EQ(run.status, 1) << run.output;
   EXPECT_NE(run.output.find("drawer.urdf"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("invalid URDF"), std::string::npos) << run.output;
@@ -65,7 +51,7 @@ TEST_F(BrokenAssets, MissingMeshNamesTheMesh) {
   const size_t start = at + 10, end = text.find('"', start);
   const std::string mesh = text.substr(start, end - start);
   ASSERT_TRUE(fs::remove(urdf.parent_path() / mesh)) << mesh;
-  const BenchResult run = benchWithAssets(assets(), "demos --task metaworld/drawer-close --episodes 1 --out '" +
+  const BenchRun run = benchWithAssets(assets(), "demos --task metaworld/drawer-close --episodes 1 --out '" +
                                                 (dir_ / "d.hdf5").string() + "'");
   EXPECT_EQ(run.status, 1) << run.output;
   EXPECT_NE(run.output.find(fs::path(mesh).filename().string()), std::string::npos) << run.output;

@@ -2,6 +2,7 @@
 // for any thread count.
 
 #include "bench/support/demo_file.h"
+#include "bench_process.h"
 
 #include <gtest/gtest.h>
 
@@ -17,23 +18,9 @@ using namespace mb::bench;
 
 namespace {
 
-struct BenchRun {
-  int status = -1;  ///< exit status, -1 if it did not exit normally
-  std::string output;  ///< stdout and stderr
-};
+using mb::testing::BenchRun;
 
-BenchRun bench(const std::string& args) {
-  const std::string command = std::string("'") + MB_BENCH_EXE + "' " + args + " 2>&1";
-  BenchRun run;
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) run.output.append(buf.data(), n);
-  int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+BenchRun bench(const std::string& args) { return mb::testing::runBench(args); }
 
 fs::path tempDir(const std::string& name) {
   fs::path dir = fs::temp_directory_path() / ("mb_bench_cli_" + name + "_" + std::to_string(::getpid()));
