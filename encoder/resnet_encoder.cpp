@@ -135,6 +135,11 @@ class ResNetEncoder final : public Encoder {
       }
     } else {
       device_ = cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
+      if (cuda && opts_.precision == Precision::fp32) {
+        // fp32 means fp32: TF32 convolutions/matmuls (a libtorch default on recent GPUs) would break parity.
+        at::globalContext().setAllowTF32CuDNN(false);
+        at::globalContext().setAllowTF32CuBLAS(false);
+      }
       backend_ = cuda ? "libtorch/cuda" : "libtorch/cpu";
       run_model_ = model_;
       if (opts_.precision == Precision::bf16) {
