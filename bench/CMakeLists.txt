@@ -7,6 +7,9 @@ target_link_libraries(bench_support PUBLIC envs_tasks opencv_core opencv_imgproc
 if(TARGET CLI11::CLI11)
   target_link_libraries(bench_support PUBLIC CLI11::CLI11)
 endif()
+# The sweep (run_config, sweep, evaluate, stats) trains policies on encoder features.
+target_link_libraries(bench_support PUBLIC policy encoder yaml-cpp)
+target_compile_definitions(bench_support PRIVATE MB_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
 
 # The bench executable: main.cpp plus one file per subcommand (each registers itself).
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -25,8 +25,8 @@ struct PolicyConfig {
   Head head = Head::protocol;
   int64_t input_dim = 0;
   int64_t action_dim = 0;
-  /// Standardize each input feature with the training data's mean and std (kept with the weights);
-  /// used for privileged state, whose entries have unrelated scales.
+  /// Standardize each input feature with the training data's mean and std (kept with the weights;
+  /// a std below 1e-3 counts as 1); used for privileged state, whose entries have unrelated scales.
   bool standardize = false;
   double lr = 1e-4;      ///< Adam learning rate
   int batch = 128;       ///< samples per gradient step

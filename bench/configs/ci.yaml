@@ -1,0 +1,17 @@
+# A couple of minutes: the privileged-state policy and ResNet-18 (random) at 48 px on the three
+# first tasks, 5 demos, 2 seeds, 10 evaluation episodes. The committed baseline is
+# bench/configs/ci_baseline.json (bench regress).
+tasks: metaworld/drawer-close,robosuite/panda-lift,kitchen/micro-open
+encoders: [state, resnet18:random]
+demos: [5]
+seeds: 2
+view: full
+image_size: 48
+encoder_input_size: 48
+train_steps: 1000
+lr: 0.001
+batch: 128
+eval_episodes: 10
+eval_envs: 10
+threads: 1
+encoder_threads: 2

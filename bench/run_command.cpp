@@ -1,0 +1,68 @@
+// `bench run`: the benchmark sweep (demos -> features -> BC training -> evaluation -> records).
+
+#include "bench/command.h"
+#include "bench/support/run_config.h"
+#include "bench/support/sweep.h"
+#include "encoder/encoder.h"
+
+#include <cstdio>
+#include <memory>
+
+namespace mb::bench {
+namespace {
+
+struct RunArgs {
+  std::string tasks, encoders, demos, view, config, out, cache;
+  int seeds = 0;
+  bool mark = false, temp = false;
+  std::vector<std::string> sets;
+};
+
+void run(const RunArgs& a, CLI::App& cmd) {
+  std::vector<std::pair<std::string, std::string>> overrides;
+  auto given = [&](const char* flag) { return cmd.count(flag) > 0; };
+  if (given("--tasks")) overrides.emplace_back("tasks", a.tasks);
+  if (given("--encoder")) overrides.emplace_back("encoders", a.encoders);
+  if (given("--demos")) overrides.emplace_back("demos", a.demos);
+  if (given("--seeds")) overrides.emplace_back("seeds", std::to_string(a.seeds));
+  if (given("--view")) overrides.emplace_back("view", a.view);
+  if (given("--mark")) overrides.emplace_back("mark", "true");
+  if (given("--temp")) overrides.emplace_back("temp", "true");
+  if (given("--cache")) overrides.emplace_back("cache", a.cache);
+  for (const auto& s : a.sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("command line: --set '" + s + "' is not KEY=VALUE");
+    overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  const RunConfig config = loadRunConfig(resolveConfigPath(a.config), overrides);
+  const SweepSummary s = runSweep(config, a.out);
+  std::printf("bench run: %d runs, %d done now, %d already done (skipped); records in %s/records\n", s.total, s.done,
+              s.skipped, a.out.c_str());
+}
+
+CommandRegistration reg([](CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Train BC policies on frozen encoder features and evaluate them (a sweep)");
+  cmd->add_option("--tasks", a->tasks, "all, a suite, or comma-separated task ids (config key tasks)");
+  cmd->add_option("--encoder", a->encoders,
+                  "encoder spec(s), comma-separated; 'state' = privileged-state policy (config key encoders):\n" +
+                      encoderSpecHelp());
+  cmd->add_option("--demos", a->demos, "numbers of demonstrations, e.g. 5,10,25 (config key demos)");
+  cmd->add_option("--seeds", a->seeds, "independent runs per (encoder, task, demos) (config key seeds)");
+  cmd->add_option("--view", a->view, "full or no-robot, in demos and evaluation (config key view)");
+  cmd->add_flag("--mark", a->mark, "red end-effector marker in demos and evaluation (config key mark)");
+  cmd->add_flag("--temp", a->temp, "+Temp: the last 3 frame embeddings concatenated (config key temp)");
+  cmd->add_option("--config", a->config, "YAML config: a file, or a name under bench/configs (paper, quick, ci, ...)");
+  cmd->add_option("--cache", a->cache, "demo and feature cache folder (default: RUN_DIR/../cache)");
+  cmd->add_option("--set", a->sets, "KEY=VALUE override of any config key, e.g. train_steps.kitchen=2000 (repeatable)");
+  cmd->add_option("--out", a->out, "run folder: config.yaml and records/")->required();
+  cmd->footer(
+      "Defaults are the protocol's numbers (bench/configs/paper.yaml); the config file overrides them\n"
+      "and command-line flags override the file. Existing records with the same settings are kept\n"
+      "(resume); the resolved config is written to RUN_DIR/config.yaml.");
+  cmd->callback([a, cmd]() { run(*a, *cmd); });
+});
+
+}  // namespace
+}  // namespace mb::bench

@@ -1,0 +1,368 @@
+#include "bench/support/sweep.h"
+
+#include "bench/support/demo_file.h"
+#include "bench/support/episode.h"
+#include "bench/support/evaluate.h"
+#include "bench/support/options.h"
+#include "bench/support/progress.h"
+#include "encoder/feature_cache.h"
+#include "envs/tasks/registry.h"
+#include "policy/bc_policy.h"
+#include "policy/observation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace mb::bench {
+namespace fs = std::filesystem;
+
+void writeFileAtomic(const std::string& path, const std::string& content) {
+  const fs::path p(path);
+  if (p.has_parent_path()) fs::create_directories(p.parent_path());
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    f << content;
+    f.flush();
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
+
+std::string specStem(const std::string& spec) {
+  std::string s;
+  for (char c : spec) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '_') ? c : '_';
+  return s;
+}
+
+std::string recordPath(const std::string& out_dir, const std::string& encoder, const std::string& task,
+                       const std::string& view, const std::string& ablation, int demos, int seed) {
+  return (fs::path(out_dir) / "records" / specStem(encoder) / fileStem(task) /
+          (view + "_" + ablation + "_d" + std::to_string(demos) + "_s" + std::to_string(seed) + ".json"))
+      .string();
+}
+
+RunRecord readRecord(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("record " + path + ": cannot read");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(f);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("record " + path + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  RunRecord r;
+  r.path = path;
+  auto field = [&](const char* name) -> const nlohmann::json& {
+    if (!j.is_object() || !j.contains(name)) throw std::runtime_error("record " + path + ": missing field '" + name + "'");
+    return j.at(name);
+  };
+  try {
+    r.encoder = field("encoder").get<std::string>();
+    r.task = field("task").get<std::string>();
+    r.suite = field("suite").get<std::string>();
+    r.view = field("view").get<std::string>();
+    r.ablation = field("ablation").get<std::string>();
+    r.settings = field("settings").get<std::string>();
+    r.demos = field("demos").get<int>();
+    r.seed = field("seed").get<int>();
+    r.episodes = field("episodes").get<int>();
+    r.successes = field("successes").get<int>();
+    r.success_rate = field("success_rate").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("record " + path + ": bad field type (" + std::string(e.what()) + ")");
+  }
+  if (r.episodes < 1 || r.successes < 0 || r.successes > r.episodes)
+    throw std::runtime_error("record " + path + ": successes " + std::to_string(r.successes) + " of " +
+                             std::to_string(r.episodes) + " episodes is impossible");
+  return r;
+}
+
+std::vector<RunRecord> readRecords(const std::string& run_dir) {
+  const fs::path dir = fs::path(run_dir) / "records";
+  if (!fs::is_directory(dir)) throw std::runtime_error("run folder " + run_dir + ": no records/ folder");
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw std::runtime_error("run folder " + run_dir + ": no records");
+  std::vector<RunRecord> out;
+  for (const auto& f : files) out.push_back(readRecord(f));
+  return out;
+}
+
+namespace {
+
+// Non-image parts of a demonstration, kept in memory per task.
+struct DemoLite {
+  int64_t steps = 0;
+  std::vector<float> state, proprio, actions;
+  int64_t state_dim = 0, proprio_dim = 0, action_dim = 0;
+};
+
+std::vector<float> toVec(const RowMatrixf& m) { return std::vector<float>(m.data(), m.data() + m.size()); }
+
+// Makes (or finds) the cached file with `count` successful expert demos of the task.
+std::string ensureDemos(const RunConfig& c, const std::string& cache, const TaskInfo& info, const RenderOptions& render,
+                        int count) {
+  const std::string name = fileStem(info.id) + "_" + c.view + (c.mark ? "_mark" : "") + "_" +
+                           std::to_string(c.image_size) + "_s" + std::to_string(c.demo_seed) + "_n" +
+                           std::to_string(count) + ".hdf5";
+  const std::string path = (fs::path(cache) / "demos" / name).string();
+  if (fs::exists(path)) {
+    DemoReader check(path);  // throws naming the file when damaged
+    if (check.numEpisodes() == count) return path;
+    throw std::runtime_error("demo cache " + path + " has " + std::to_string(check.numEpisodes()) + " demos, expected " +
+                             std::to_string(count) + "; delete it");
+  }
+  DemoWriter writer(path, demoFileInfo(info, render));
+  ParallelOptions parallel;
+  parallel.threads = c.sim_threads;
+  parallel.render = render;
+  uint64_t next = c.demo_seed;
+  const uint64_t limit = c.demo_seed + 3 * static_cast<uint64_t>(count) + 10;
+  while (writer.episodes() < count) {
+    if (next >= limit)
+      throw std::runtime_error("expert of '" + info.id + "' succeeded on only " + std::to_string(writer.episodes()) +
+                               " of seeds " + std::to_string(c.demo_seed) + ".." + std::to_string(limit - 1) +
+                               ", fewer than the " + std::to_string(count) + " demonstrations needed");
+    std::vector<uint64_t> seeds;
+    const int need = count - writer.episodes();
+    for (int i = 0; i < need && next < limit; ++i) seeds.push_back(next++);
+    runExpertEpisodes(info.id, seeds, parallel, [&](size_t, EpisodeResult&& r) {
+      if (r.success && writer.episodes() < count) writer.add(r.record);
+    });
+  }
+  writer.commit();
+  return path;
+}
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
+  using clock = std::chrono::steady_clock;
+  if (out_dir.empty()) throw std::invalid_argument("--out RUN_DIR is required");
+  if (c.encoders.empty())
+    throw std::invalid_argument("no encoders: set `encoders` in the config or pass --encoder SPEC[,SPEC...]");
+  const std::vector<std::string> tasks = selectTasks(c.tasks);
+  if (tasks.empty()) throw std::invalid_argument("tasks '" + c.tasks + "' select no task");
+  const RenderOptions render = [&] {
+    ViewOptions v;
+    v.view = c.view;
+    v.mark = c.mark;
+    v.size = c.image_size;
+    return v.renderOptions();
+  }();
+  const std::string ablation = c.ablationLabel();
+  const std::string settings = c.settingsHash();
+  const std::string cache =
+      !c.cache.empty() ? c.cache : (fs::absolute(out_dir).lexically_normal().parent_path() / "cache").string();
+  fs::create_directories(out_dir);
+  writeFileAtomic((fs::path(out_dir) / "config.yaml").string(), c.toYaml());
+  setRendererThreads(1, true);
+
+  // Task facts first: unknown suites fail before any work.
+  std::map<std::string, TaskInfo> infos;
+  for (const auto& t : tasks) {
+    infos[t] = makeTask(t)->info();
+    c.trainSteps(infos[t].suite);
+    c.maxDemos(infos[t].suite);
+  }
+  auto demoCounts = [&](const TaskInfo& info) {
+    std::vector<int> v;
+    for (int d : c.demos)
+      if (d <= c.maxDemos(info.suite) && std::find(v.begin(), v.end(), d) == v.end()) v.push_back(d);
+    return v;
+  };
+  SweepSummary summary;
+  for (const auto& t : tasks) summary.total += static_cast<int>(demoCounts(infos[t]).size() * c.encoders.size()) * c.seeds;
+
+  Progress progress("run", summary.total);
+  EncoderOptions eo;
+  eo.precision = parsePrecision(c.precision);
+  eo.threads = c.encoder_threads;
+  eo.batch_size = std::max(c.encoder_batch, c.eval_envs);
+  eo.input_size = c.encoder_input_size;
+  std::map<std::string, std::unique_ptr<Encoder>> encoders;
+  std::unique_ptr<FeatureCache> features;
+
+  for (const auto& task_id : tasks) {
+    const TaskInfo& info = infos[task_id];
+    const std::vector<int> counts = demoCounts(info);
+    if (counts.empty()) continue;
+    // Which runs are still to do.
+    struct Todo {
+      std::string encoder, path;
+      int demos, seed;
+    };
+    std::vector<Todo> todo;
+    for (const auto& enc : c.encoders)
+      for (int d : counts)
+        for (int r = 0; r < c.seeds; ++r) {
+          const std::string path = recordPath(out_dir, enc, task_id, c.view, ablation, d, r);
+          if (fs::exists(path)) {
+            bool valid = true;
+            RunRecord old;
+            try {
+              old = readRecord(path);
+            } catch (const std::exception& e) {
+              std::cerr << "bench run: " << e.what() << "; running it again\n";
+              valid = false;
+            }
+            if (valid) {
+              if (old.settings != settings)
+                throw std::runtime_error("record " + path + " was made with other settings (" + old.settings + ", now " +
+                                         settings + "): use another --out or the same config");
+              ++summary.skipped;
+              progress.advance();
+              continue;
+            }
+          }
+          todo.push_back({enc, path, d, r});
+        }
+    if (todo.empty()) continue;
+
+    const int max_count = *std::max_element(counts.begin(), counts.end());
+    const std::string demo_path = ensureDemos(c, cache, info, render, max_count);
+    DemoReader reader(demo_path);
+    std::vector<DemoLite> lite(static_cast<size_t>(max_count));
+    for (int k = 0; k < max_count; ++k) {
+      EpisodeRecord ep = reader.episode(k);
+      auto& l = lite[k];
+      l.steps = ep.size();
+      l.state = toVec(ep.object_state);
+      l.state_dim = ep.object_state.cols();
+      l.proprio = toVec(ep.proprio);
+      l.proprio_dim = ep.proprio.cols();
+      l.actions = toVec(ep.actions);
+      l.action_dim = ep.actions.cols();
+    }
+    std::vector<std::unique_ptr<Task>> envs;
+    for (int e = 0; e < std::min(c.eval_envs, c.eval_episodes); ++e) envs.push_back(makeTask(task_id));
+
+    std::string features_of;  // encoder whose demo features are in `embed`
+    std::vector<std::vector<float>> embed(static_cast<size_t>(max_count));
+    int64_t embed_dim = 0;
+    for (const auto& run : todo) {
+      const auto t0 = clock::now();
+      const bool state = run.encoder == kStateEncoder;
+      Encoder* encoder = nullptr;
+      if (!state) {
+        auto& slot = encoders[run.encoder];
+        if (!slot) slot = makeEncoder(run.encoder, eo);
+        encoder = slot.get();
+        if (!features) features = std::make_unique<FeatureCache>((fs::path(cache) / "features").string());
+        if (features_of != run.encoder) {
+          embed_dim = observationEmbedDim(*encoder, info);
+          for (int k = 0; k < max_count; ++k) {
+            auto& rows = embed[k];
+            rows.assign(static_cast<size_t>(lite[k].steps * embed_dim), 0.f);
+            for (size_t cam = 0; cam < info.cameras.size(); ++cam) {
+              const Images im = toImages(reader.images(k, info.cameras[cam]));
+              const Features f = features->getOrCompute(*encoder, im.view());
+              for (int64_t t = 0; t < f.rows; ++t)
+                std::copy(f.row(t), f.row(t) + f.dim, rows.data() + t * embed_dim + cam * f.dim);
+            }
+          }
+          features_of = run.encoder;
+        }
+      }
+      policy::ObservationSpec spec;
+      if (state) {
+        spec.frames = 0;
+        spec.object_state = true;
+        spec.proprio = true;
+      } else {
+        spec.frames = c.temp ? 3 : 1;
+        spec.proprio = c.proprio;
+      }
+      std::vector<policy::DemoData> data(static_cast<size_t>(run.demos));
+      for (int k = 0; k < run.demos; ++k) {
+        const auto& l = lite[k];
+        data[k].steps = l.steps;
+        data[k].inputs = policy::composeEpisode(spec, l.steps, state ? nullptr : embed[k].data(), embed_dim,
+                                                l.state.data(), l.state_dim, l.proprio.data(), l.proprio_dim);
+        data[k].actions = l.actions;
+      }
+      policy::PolicyConfig pc;
+      pc.head = policy::parseHead(c.head);
+      pc.input_dim = spec.inputDim(embed_dim, lite[0].state_dim, lite[0].proprio_dim);
+      pc.action_dim = lite[0].action_dim;
+      pc.standardize = state;
+      pc.lr = c.lr;
+      pc.batch = c.batch;
+      pc.steps = c.trainSteps(info.suite);
+      pc.seed = static_cast<uint64_t>(run.seed);
+      pc.threads = c.threads;
+      policy::BcPolicy bc(pc);
+      const policy::TrainStats ts = bc.train(data);
+      const double train_s = std::chrono::duration<double>(clock::now() - t0).count();
+      if (c.save_policies)
+        bc.save((fs::path(out_dir) / "policies" / specStem(run.encoder) / fileStem(task_id) /
+                 (c.view + "_" + ablation + "_d" + std::to_string(run.demos) + "_s" + std::to_string(run.seed) + ".pt"))
+                    .string());
+
+      std::vector<uint64_t> seeds;
+      for (int i = 0; i < c.eval_episodes; ++i)
+        seeds.push_back(c.eval_seed + static_cast<uint64_t>(run.seed) * 100000 + static_cast<uint64_t>(i));
+      EvalSetup setup;
+      setup.render = render;
+      setup.encoder = encoder;
+      setup.spec = spec;
+      const EvalResult er = evaluatePolicy(envs, setup, bc, seeds);
+
+      nlohmann::json j = {{"encoder", run.encoder},
+                          {"task", task_id},
+                          {"suite", info.suite},
+                          {"view", c.view},
+                          {"marker", c.mark},
+                          {"temp", c.temp},
+                          {"ablation", ablation},
+                          {"demos", run.demos},
+                          {"seed", run.seed},
+                          {"episodes", static_cast<int>(seeds.size())},
+                          {"successes", er.successes},
+                          {"success_rate", er.rate()},
+                          {"eval_seeds", {seeds.front(), seeds.back()}},
+                          {"eval_policy_steps", er.policy_steps},
+                          {"demo_seeds", {reader.seed(0), reader.seed(run.demos - 1)}},
+                          {"train_steps", ts.steps},
+                          {"train_loss_first", ts.first_loss},
+                          {"train_loss_final", ts.final_loss},
+                          {"head", c.head},
+                          {"settings", settings}};
+      writeFileAtomic(run.path, j.dump(2) + "\n");
+      ++summary.done;
+      progress.advance();
+      const double total_s = std::chrono::duration<double>(clock::now() - t0).count();
+      std::printf("%s %s %s %s demos=%d seed=%d: %d/%d (%s) loss %s, train %s eval %s\n", run.encoder.c_str(),
+                  task_id.c_str(), c.view.c_str(), ablation.c_str(), run.demos, run.seed, er.successes,
+                  static_cast<int>(seeds.size()), format("%.1f %%", 100.0 * er.rate()).c_str(),
+                  format("%.4f -> %.4f", ts.first_loss, ts.final_loss).c_str(), format("%.1f s", train_s).c_str(),
+                  format("%.1f s", total_s - train_s).c_str());
+      std::fflush(stdout);
+    }
+  }
+  progress.finish();
+  return summary;
+}
+
+}  // namespace mb::bench
