@@ -33,6 +33,7 @@ struct PerfEncoderArgs {
   double min_time = 2.0;
   std::string python = "/usr/bin/python3";
   std::string backend = "auto";
+  bool roofline = true;
 };
 
 // PyTorch eager on the same inputs, preprocessing from uint8 included as in ours.
@@ -146,6 +147,7 @@ void run(const PerfEncoderArgs& args) {
   // The roofline: the faster of libtorch's at::mm (the BLAS for fp32) and a oneDNN matmul.
   std::map<std::string, double> gemm;
   for (const auto& p : args.precisions) {
+    if (!args.roofline) break;
     double torch_mm = 0, dnnl_mm = 0;
     for (int k = 0; k < 3; ++k) {  // best of three, as the timings below
       torch_mm = std::max(torch_mm, measureGemmGflops(parsePrecision(p), threads, 2048, 0.5));
@@ -215,7 +217,7 @@ void run(const PerfEncoderArgs& args) {
   for (auto& r : rows) {
     const std::string key = std::to_string(r.depth) + "/" + std::to_string(r.size) + "/" + r.precision + "/" + std::to_string(r.batch);
     if (py.count(key)) r.pytorch = py[key];
-    const double roof = gemm[r.precision] / resnetGflopPerImage(r.depth, r.size);
+    const double roof = gemm.count(r.precision) ? gemm[r.precision] / resnetGflopPerImage(r.depth, r.size) : NAN;
     char pyt[32] = "n/a", speed[32] = "n/a";
     if (!std::isnan(r.pytorch)) {
       std::snprintf(pyt, sizeof pyt, "%.1f", r.pytorch);
@@ -249,6 +251,7 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("--min-time", args->min_time, "seconds of batches per measurement, after a warm-up batch; the fastest batch counts")->capture_default_str();
   cmd->add_option("--python", args->python, "Python with torch and torchvision for the eager baseline ('none' to skip)")
       ->capture_default_str();
+  cmd->add_flag("!--no-roofline", args->roofline, "skip the GEMM measurement");
   cmd->add_option("--backend", args->backend, "our backend: auto, onednn or libtorch")->capture_default_str();
   cmd->footer(
       "Random-weight ResNets on random images; ours includes uint8 -> normalized conversion, as does the\n"
