@@ -131,7 +131,7 @@ struct OneDnnResNet::Impl {
     std::unordered_map<int, memory> args;
   };
   struct Plan {
-    int n, h, w;
+    int n, h, w, threads;  // oneDNN kernels fix their thread count when created
     std::vector<Buffer> slots;
     Buffer input, output, scratch;
     std::vector<Step> steps;
@@ -169,9 +169,9 @@ struct OneDnnResNet::Impl {
   }
 
   // Builds the steps of one (n, h, w).
-  Plan& planFor(int n, int h, int w) {
+  Plan& planFor(int n, int h, int w, int threads) {
     for (auto it = plans.begin(); it != plans.end(); ++it) {
-      if (it->n == n && it->h == h && it->w == w) {
+      if (it->n == n && it->h == h && it->w == w && it->threads == threads) {
         plans.splice(plans.begin(), plans, it);
         return plans.front();
       }
@@ -182,7 +182,13 @@ struct OneDnnResNet::Impl {
     plan.n = n;
     plan.h = h;
     plan.w = w;
-    build(plan);
+    plan.threads = threads;
+    try {
+      build(plan);
+    } catch (...) {
+      plans.pop_front();
+      throw;
+    }
     return plan;
   }
 
@@ -321,9 +327,9 @@ struct OneDnnResNet::Impl {
     }
   }
 
-  void forward(const ImagesView& images, float* out) {
+  void forward(const ImagesView& images, float* out, int threads) {
     const int n = static_cast<int>(images.count), h = static_cast<int>(images.height), w = static_cast<int>(images.width);
-    Plan& plan = planFor(n, h, w);
+    Plan& plan = planFor(n, h, w, threads);
     // Normalize into the NHWC input: (u / 255 - mean) / std as torchvision does, per image in parallel.
     const std::int64_t px = images.imageBytes();
     const float* mean = net.mean.data();
@@ -371,9 +377,10 @@ OneDnnResNet::~OneDnnResNet() = default;
 
 void OneDnnResNet::forward(const ImagesView& images, float* out, int threads) {
   // oneDNN parallelizes with OpenMP over the calling thread's team size.
-  omp_set_num_threads(std::max(1, threads));
+  threads = std::max(1, threads);
+  omp_set_num_threads(threads);
   try {
-    impl_->forward(images, out);
+    impl_->forward(images, out, threads);
   } catch (const dnnl::error& e) {
     throw std::runtime_error(std::string("oneDNN: ") + e.what());
   }

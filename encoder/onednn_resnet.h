@@ -52,8 +52,8 @@ std::string onednnIsa();
 /// threads over at least `min_seconds`; 0 when the build lacks oneDNN.
 double onednnGemmGflops(Precision precision, int threads, int n = 2048, double min_seconds = 1.0);
 
-/// Runs a FoldedResNet with oneDNN on the CPU; one compiled plan per (batch, height, width) seen
-/// (the last four are kept). Not thread-safe: use one instance per thread.
+/// Runs a FoldedResNet with oneDNN on the CPU; one compiled plan per (batch, height, width,
+/// threads) seen (the last four are kept). Not thread-safe: use one instance per thread.
 class OneDnnResNet {
  public:
   /// Compiles nothing yet; throws std::runtime_error when the build lacks oneDNN.
