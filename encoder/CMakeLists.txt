@@ -54,3 +54,4 @@ endif()
 # Egocentric clip datasets for pretraining (no libtorch).
 add_subdirectory(datasets)
 target_link_libraries(encoder PUBLIC encoder_datasets)
+add_subdirectory(pretrain)
