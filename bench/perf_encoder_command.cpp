@@ -21,6 +21,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace mb::bench {
 namespace {
 
@@ -41,8 +44,7 @@ const char* kPyTorchScript = R"PY(
 import json, sys, time
 import numpy as np
 import torch, torchvision
-cfg = json.loads(sys.argv[1])
-torch.set_num_threads(cfg["threads"])
+torch.set_num_threads(int(sys.argv[1]))
 mean = torch.tensor([0.485, 0.456, 0.406]).view(1, 3, 1, 1)
 std = torch.tensor([0.229, 0.224, 0.225]).view(1, 3, 1, 1)
 models = {}
@@ -57,19 +59,23 @@ def model(d, variant):
             m = m.to(torch.bfloat16)
         models[(d, variant)] = m
     return models[(d, variant)]
-def timed(forward):
-    forward()
+warm = set()
+def timed(forward, min_time, key):
+    if key not in warm:  # the first call of a configuration runs one warm-up batch
+        forward()
+        warm.add(key)
     total, best = 0.0, 1e30
-    while total < cfg["min_time"]:
+    while total < min_time:
         t0 = time.perf_counter()
         forward()
         t = time.perf_counter() - t0
         best, total = min(best, t), total + t
     return best
-for run in cfg["runs"]:
+print("READY", flush=True)
+for line in sys.stdin:  # one run per line, answered by one RESULT line
+    run = json.loads(line)
     d, size, prec, batch = run["depth"], run["size"], run["precision"], run["batch"]
-    raw = np.fromfile(run["images"], dtype=np.uint8).reshape(-1, size, size, 3)[:batch]
-    u8 = torch.from_numpy(raw.copy())
+    u8 = torch.from_numpy(np.fromfile(run["images"], dtype=np.uint8).reshape(-1, size, size, 3)[:batch].copy())
     best = None
     # fp32: plain NCHW eager. bf16: channels-last under CPU autocast, and a bf16 channels-last
     # model; the faster is reported.
@@ -85,12 +91,76 @@ for run in cfg["runs"]:
             with torch.autocast("cpu", dtype=torch.bfloat16):
                 return m(x).float()
         with torch.no_grad():
-            rate = batch / timed(forward)
+            rate = batch / timed(forward, run["min_time"], (d, size, batch, variant))
         if best is None or rate > best[0]:
             best = (rate, variant)
     run["img_s"], run["variant"] = best
     print("RESULT " + json.dumps(run), flush=True)
 )PY";
+
+// The PyTorch baseline as a long-lived child process: one JSON run per line in, one RESULT line
+// out, so that its measurements can alternate with ours and both see the same machine load.
+class PythonWorker {
+ public:
+  PythonWorker(const std::string& python, const std::string& script, int threads) {
+    int in[2], out[2];
+    if (pipe(in) != 0 || pipe(out) != 0) throw std::runtime_error("pipe failed");
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {
+      dup2(in[0], 0);
+      dup2(out[1], 1);
+      dup2(out[1], 2);
+      close(in[1]);
+      close(out[0]);
+      const std::string t = std::to_string(threads);
+      setenv("OMP_NUM_THREADS", t.c_str(), 1);
+      execl(python.c_str(), python.c_str(), script.c_str(), t.c_str(), static_cast<char*>(nullptr));
+      std::printf("cannot run %s\n", python.c_str());
+      _exit(127);
+    }
+    close(in[0]);
+    close(out[1]);
+    to_ = fdopen(in[1], "w");
+    from_ = fdopen(out[0], "r");
+    ready_ = readLine("READY");
+  }
+  ~PythonWorker() {
+    if (to_) fclose(to_);
+    if (from_) fclose(from_);
+    if (pid_ > 0) waitpid(pid_, nullptr, 0);
+  }
+  bool ready() const { return ready_; }
+  const std::string& log() const { return log_; }
+  /// img/s of `run`, or NaN when the worker failed.
+  double measure(const nlohmann::json& run, std::string* variant) {
+    if (!ready_) return NAN;
+    std::fprintf(to_, "%s\n", run.dump().c_str());
+    std::fflush(to_);
+    if (!readLine("RESULT ")) {
+      ready_ = false;
+      return NAN;
+    }
+    const auto j = nlohmann::json::parse(last_.substr(7));
+    *variant = j["variant"].get<std::string>();
+    return j["img_s"].get<double>();
+  }
+
+ private:
+  bool readLine(const std::string& prefix) {
+    char line[8192];
+    while (std::fgets(line, sizeof line, from_)) {
+      last_ = line;
+      if (last_.rfind(prefix, 0) == 0) return true;
+      log_ += last_;
+    }
+    return false;
+  }
+  pid_t pid_ = -1;
+  FILE *to_ = nullptr, *from_ = nullptr;
+  bool ready_ = false;
+  std::string last_, log_;
+};
 
 struct Row {
   int depth, size, batch;
@@ -119,8 +189,8 @@ Images read_images(const std::string& path, int size, int count) {
 // Images/s of the fastest batch among those run in `min_time` seconds after a warm-up batch (the
 // best batch rather than the mean, so that other load on a shared machine distorts less; the
 // PyTorch baseline is measured the same way).
-double time_encoder(Encoder& enc, const Images& im, double min_time) {
-  enc.encode(im.view());  // warm-up: builds the plan for this batch size
+double time_encoder(Encoder& enc, const Images& im, double min_time, bool warm_up) {
+  if (warm_up) enc.encode(im.view());  // builds the plan for this batch size
   double total = 0, best = 1e30;
   do {
     const auto t0 = std::chrono::steady_clock::now();
@@ -158,9 +228,17 @@ void run(const PerfEncoderArgs& args) {
   }
   std::fflush(stdout);
 
+  std::unique_ptr<PythonWorker> torch_eager;
+  if (!args.python.empty() && args.python != "none") {
+    const std::string script = (dir / "pytorch_eager.py").string();
+    std::ofstream(script) << kPyTorchScript;
+    torch_eager = std::make_unique<PythonWorker>(args.python, script, threads);
+    if (!torch_eager->ready()) std::fprintf(stderr, "PyTorch eager baseline unavailable (%s):\n%s\n", args.python.c_str(), torch_eager->log().c_str());
+  }
+
+  // Each measurement alternates ours and PyTorch twice (half the time each), best batch counts.
   std::vector<Row> rows;
   std::map<std::string, Features> outputs;  // (depth, size, precision) -> features of the first batch
-  nlohmann::json py_runs = nlohmann::json::array();
   for (int d : args.depths)
     for (int s : args.sizes)
       for (const auto& p : args.precisions) {
@@ -173,58 +251,45 @@ void run(const PerfEncoderArgs& args) {
           auto enc = makeEncoder("resnet" + std::to_string(d) + ":random@" + std::to_string(s), o);
           const Images im = read_images(inputs[s], s, b);
           Row r{d, s, b, p};
-          r.ours = time_encoder(*enc, im, args.min_time);
+          const nlohmann::json run = {{"depth", d}, {"size", s}, {"precision", p}, {"batch", b}, {"images", inputs[s]},
+                                      {"min_time", args.min_time / 2}};
+          std::string variant = "n/a";
+          for (int round = 0; round < 2; ++round) {
+            r.ours = std::max(r.ours, time_encoder(*enc, im, args.min_time / 2, round == 0));
+            if (torch_eager && torch_eager->ready()) {
+              const double t = torch_eager->measure(run, &variant);
+              r.pytorch = std::isnan(r.pytorch) ? t : std::max(r.pytorch, t);
+            }
+          }
           const std::string key = std::to_string(d) + "/" + std::to_string(s) + "/" + p;
           if (!outputs.count(key)) outputs[key] = enc->encode(read_images(inputs[s], s, std::min(max_batch, 4)).view());
-          std::fprintf(stderr, "ours   resnet%d %d px %s batch %d: %.1f img/s (%s)\n", d, s, p.c_str(), b, r.ours,
-                       enc->backendName().c_str());
+          std::fprintf(stderr, "resnet%d %d px %s batch %d: ours %.1f img/s (%s), PyTorch %.1f img/s (%s)\n", d, s, p.c_str(), b,
+                       r.ours, enc->backendName().c_str(), r.pytorch, variant.c_str());
           rows.push_back(r);
-          py_runs.push_back({{"depth", d}, {"size", s}, {"precision", p}, {"batch", b}, {"images", inputs[s]}});
         }
       }
-
-  std::map<std::string, double> py;
-  if (!args.python.empty() && args.python != "none") {
-    const std::string script = (dir / "pytorch_eager.py").string();
-    std::ofstream(script) << kPyTorchScript;
-    const nlohmann::json cfg = {{"threads", threads}, {"min_time", args.min_time}, {"runs", py_runs}};
-    const std::string cfg_path = (dir / "config.json").string();
-    std::ofstream(cfg_path) << cfg.dump();
-    const std::string cmd = "OMP_NUM_THREADS=" + std::to_string(threads) + " " + args.python + " " + script + " \"$(cat " + cfg_path + ")\" 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    char line[8192];
-    std::string other;
-    while (pipe && std::fgets(line, sizeof line, pipe)) {
-      const std::string l = line;
-      if (l.rfind("RESULT ", 0) == 0) {
-        const auto j = nlohmann::json::parse(l.substr(7));
-        const std::string key = std::to_string(j["depth"].get<int>()) + "/" + std::to_string(j["size"].get<int>()) + "/" +
-                                j["precision"].get<std::string>() + "/" + std::to_string(j["batch"].get<int>());
-        py[key] = j["img_s"].get<double>();
-        std::fprintf(stderr, "torch  %s: %.1f img/s (%s)\n", key.c_str(), py[key], j["variant"].get<std::string>().c_str());
-      } else {
-        other += l;
-      }
-    }
-    const int status = pipe ? pclose(pipe) : -1;
-    if (status != 0) std::fprintf(stderr, "PyTorch eager baseline failed (%s):\n%s\n", args.python.c_str(), other.c_str());
+  if (torch_eager && !torch_eager->ready() && !torch_eager->log().empty()) {
+    std::fprintf(stderr, "PyTorch eager baseline failed:\n%s\n", torch_eager->log().c_str());
   }
+  torch_eager.reset();
   std::error_code ec;
   fs::remove_all(dir, ec);
 
   std::printf("\n| model | px | precision | batch | ours img/s | PyTorch eager img/s | speed-up | roofline img/s | of roofline |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (auto& r : rows) {
-    const std::string key = std::to_string(r.depth) + "/" + std::to_string(r.size) + "/" + r.precision + "/" + std::to_string(r.batch);
-    if (py.count(key)) r.pytorch = py[key];
     const double roof = gemm.count(r.precision) ? gemm[r.precision] / resnetGflopPerImage(r.depth, r.size) : NAN;
-    char pyt[32] = "n/a", speed[32] = "n/a";
+    char pyt[32] = "n/a", speed[32] = "n/a", roof_s[32] = "n/a", share[32] = "n/a";
+    if (!std::isnan(roof)) {
+      std::snprintf(roof_s, sizeof roof_s, "%.1f", roof);
+      std::snprintf(share, sizeof share, "%.0f%%", 100.0 * r.ours / roof);
+    }
     if (!std::isnan(r.pytorch)) {
       std::snprintf(pyt, sizeof pyt, "%.1f", r.pytorch);
       std::snprintf(speed, sizeof speed, "%.2fx", r.ours / r.pytorch);
     }
-    std::printf("| resnet%d | %d | %s | %d | %.1f | %s | %s | %.1f | %.0f%% |\n", r.depth, r.size, r.precision.c_str(), r.batch,
-                r.ours, pyt, speed, roof, 100.0 * r.ours / roof);
+    std::printf("| resnet%d | %d | %s | %d | %.1f | %s | %s | %s | %s |\n", r.depth, r.size, r.precision.c_str(), r.batch,
+                r.ours, pyt, speed, roof_s, share);
   }
   std::printf("\nGFLOP per image: ");
   for (int d : args.depths)
@@ -248,7 +313,7 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("--precisions", args->precisions, "fp32 and/or bf16")->delimiter(',')->capture_default_str();
   cmd->add_option("--batches", args->batches, "batch sizes")->delimiter(',')->capture_default_str();
   cmd->add_option("--threads", args->threads, "CPU threads (0: all)")->capture_default_str();
-  cmd->add_option("--min-time", args->min_time, "seconds of batches per measurement, after a warm-up batch; the fastest batch counts")->capture_default_str();
+  cmd->add_option("--min-time", args->min_time, "seconds per measurement of each side, in two rounds alternating ours and PyTorch; the fastest batch counts")->capture_default_str();
   cmd->add_option("--python", args->python, "Python with torch and torchvision for the eager baseline ('none' to skip)")
       ->capture_default_str();
   cmd->add_flag("!--no-roofline", args->roofline, "skip the GEMM measurement");
