@@ -211,6 +211,19 @@ TEST_P(Resume, EqualsUninterruptedRun) {
 INSTANTIATE_TEST_SUITE_P(Objectives, Resume, ::testing::Values(Objective::motion, Objective::mocov2),
                          [](const auto& info) { return to_string(info.param); });
 
+// +Mark changes what the network sees: the same initialization has another loss on marked frames.
+TEST_F(Pretrain, MarkDrawsOnTheTrainingFrames) {
+  PretrainOptions plain = tiny(Objective::motion, "plain.pt"), marked = tiny(Objective::motion, "marked.pt");
+  plain.steps = marked.steps = 0;
+  marked.mark = true;
+  pretrain(plain);
+  pretrain(marked);
+  const double a = objectiveLoss(plain.out + ".state", plain.data, 2, 5);
+  const double b = objectiveLoss(marked.out + ".state", marked.data, 2, 5);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(slurp(plain.out), slurp(marked.out));  // same initialization
+}
+
 TEST_F(Pretrain, BadDataIsAnErrorNamingTheFile) {
   PretrainOptions o = tiny(Objective::motion, "x.pt");
   o.data = (dir_ / "missing").string();
