@@ -11,7 +11,7 @@ find_program(CCACHE ccache)
 if(CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE})
 endif()
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
 # Where the assets live at run time; overridable with the MB_ASSETS environment variable.
 set(MB_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")
