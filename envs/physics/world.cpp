@@ -292,21 +292,6 @@ Eigen::Isometry3d World::linkPose(int body, int link) const {
   return eig(com) * Eigen::Translation3d(-l.com);
 }
 
-Eigen::Vector3d World::linkLinearVelocity(int body, int link) const {
-  const Impl::Body& b = impl_->bodies.at(body);
-  const LinkModel& l = scene_->bodies[body].model->links.at(link);
-  const int n = b.mb->getNumLinks();
-  btAlignedObjectArray<btVector3> omega, vel;
-  omega.resize(n + 1);
-  vel.resize(n + 1);
-  b.mb->compTreeLinkVelocities(&omega[0], &vel[0]);
-  const btTransform com = link == 0 ? b.mb->getBaseWorldTransform() : b.mb->getLink(link - 1).m_cachedWorldTransform;
-  const Eigen::Matrix3d r = eig(com.getRotation()).toRotationMatrix();
-  const Eigen::Vector3d v = r * eig(vel[link]);
-  const Eigen::Vector3d w = r * eig(omega[link]);
-  return v + w.cross(r * (-l.com));
-}
-
 double World::jointPosition(int body, int link) const { return impl_->bodies.at(body).mb->getJointPos(link - 1); }
 double World::jointVelocity(int body, int link) const { return impl_->bodies.at(body).mb->getJointVel(link - 1); }
 

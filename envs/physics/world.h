@@ -38,8 +38,6 @@ class World {
 
   /// Pose of a link frame in the world frame (m); link is a BodyModel index (0 = base).
   Eigen::Isometry3d linkPose(int body, int link) const;
-  /// World-frame linear velocity (m/s) of the link frame origin.
-  Eigen::Vector3d linkLinearVelocity(int body, int link) const;
 
   /// Joint position (rad or m) and velocity of a movable link's joint.
   double jointPosition(int body, int link) const;

@@ -73,7 +73,7 @@ Eigen::MatrixXd KinematicChain::jacobian(const Eigen::VectorXd& q) const {
 }
 
 Eigen::VectorXd solveIk(const KinematicChain& chain, const Eigen::Isometry3d& target, const Eigen::VectorXd& q0,
-                        bool orientation, const IkOptions& o, const Eigen::VectorXd* rest) {
+                        bool orientation, const IkOptions& o) {
   Eigen::VectorXd q = q0.cwiseMax(chain.lower()).cwiseMin(chain.upper());
   const int rows = orientation ? 6 : 3;
   for (int it = 0; it < o.iterations; ++it) {
@@ -89,11 +89,6 @@ Eigen::VectorXd solveIk(const KinematicChain& chain, const Eigen::Isometry3d& ta
     if (orientation) j.bottomRows(3) *= o.orientation_weight;
     const Eigen::MatrixXd jjt = j * j.transpose() + o.damping * o.damping * Eigen::MatrixXd::Identity(rows, rows);
     Eigen::VectorXd dq = j.transpose() * jjt.ldlt().solve(err);
-    if (rest && o.rest_gain > 0) {
-      const Eigen::MatrixXd jpinv = j.transpose() * jjt.inverse();
-      const Eigen::MatrixXd null = Eigen::MatrixXd::Identity(q.size(), q.size()) - jpinv * j;
-      dq += null * (o.rest_gain * (*rest - q));
-    }
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > o.max_step) dq *= o.max_step / largest;
     q = (q + dq).cwiseMax(chain.lower()).cwiseMin(chain.upper());

@@ -54,14 +54,11 @@ struct IkOptions {
   double orientation_weight = 0.5;  ///< weight of the rotation error (m per rad)
   double tolerance = 1e-4;        ///< stop once the weighted error is below this (m)
   double max_step = 0.2;          ///< largest joint change per iteration (rad or m)
-  /// Null-space pull towards `rest` (per iteration fraction); 0 disables it.
-  double rest_gain = 0.0;
 };
 
 /// Joint positions near `q0` that bring the chain's tip to `target` (base link frame).
 /// With `orientation` false only the position is matched. Result respects the joint limits.
 Eigen::VectorXd solveIk(const KinematicChain& chain, const Eigen::Isometry3d& target, const Eigen::VectorXd& q0,
-                        bool orientation, const IkOptions& options = {},
-                        const Eigen::VectorXd* rest = nullptr);
+                        bool orientation, const IkOptions& options = {});
 
 }  // namespace mb

@@ -69,7 +69,6 @@ StepResult Task::step(const Eigen::VectorXd& action) {
   for (int r = 0; r < info_.action_repeat && env_steps_ < info_.horizon; ++r) {
     applyAction(a);
     world_->step(substepsPerEnvStep());
-    afterEnvStep();
     ++env_steps_;
   }
   StepResult result;

@@ -92,7 +92,6 @@ class Task {
   virtual double reward() const { return successPredicate() ? 1.0 : 0.0; }
   virtual Eigen::VectorXd proprio() const = 0;
   virtual Eigen::VectorXd objectState() const = 0;
-  virtual void afterEnvStep() {}
 
   Observation observe();
 
