@@ -27,6 +27,10 @@ if(MB_ENCODER_ONEDNN AND NOT (DNNL_INCLUDE_DIR AND DNNL_LIBRARY))
 endif()
 message(STATUS "encoder: oneDNN engine ${MB_ENCODER_ONEDNN}")
 
+# The thread count of libtorch and OpenBLAS, shared with policy/ (which does not link the encoder).
+add_library(cpu_threads STATIC cpu_threads.cpp)
+target_link_libraries(cpu_threads PUBLIC ${TORCH_LIBRARIES} PRIVATE ${CMAKE_DL_LIBS})
+
 add_library(encoder STATIC
   checkpoint.cpp
   feature_cache.cpp
@@ -39,7 +43,7 @@ add_library(encoder STATIC
   resnet.cpp
   resnet_encoder.cpp
 )
-target_link_libraries(encoder PUBLIC ${TORCH_LIBRARIES} PRIVATE ${HDF5_CXX_LIBRARIES} opencv_core opencv_imgproc
+target_link_libraries(encoder PUBLIC ${TORCH_LIBRARIES} cpu_threads PRIVATE ${HDF5_CXX_LIBRARIES} opencv_core opencv_imgproc
                       opencv_imgcodecs ZLIB::ZLIB ${CMAKE_DL_LIBS})
 target_include_directories(encoder PRIVATE ${HDF5_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 if(MB_ENCODER_ONEDNN)

@@ -1,5 +1,6 @@
 #include "encoder/perf.h"
 
+#include "encoder/cpu_threads.h"
 #include "encoder/resnet.h"
 
 #include <dlfcn.h>
@@ -11,7 +12,7 @@
 namespace mb {
 
 double measureGemmGflops(Precision precision, int threads, int n, double min_seconds) {
-  at::set_num_threads(threads);
+  setCpuThreads(threads);
   torch::NoGradGuard no_grad;
   const auto dtype = precision == Precision::bf16 ? torch::kBFloat16 : torch::kFloat32;
   const torch::Tensor a = torch::randn({n, n}).to(dtype), b = torch::randn({n, n}).to(dtype);

@@ -2,13 +2,13 @@
 // oneDNN engine on CPU, the registry, fingerprints and project checkpoints.
 
 #include "encoder/checkpoint.h"
+#include "encoder/cpu_threads.h"
 #include "encoder/encoder.h"
 #include "encoder/hash.h"
 #include "encoder/image_io.h"
 #include "encoder/onednn_resnet.h"
 #include "encoder/resnet.h"
 
-#include <dlfcn.h>
 
 #include <cstdio>
 #include <fstream>
@@ -48,14 +48,6 @@ const float kMean[3] = {0.485f, 0.456f, 0.406f};
 const float kStd[3] = {0.229f, 0.224f, 0.225f};
 // Changes whenever the preprocessing code changes meaning.
 const char* kPreprocessing = "rgb-u8;opencv-resize(area-shrink,bilinear-grow);x/255;imagenet-mean-std;v1";
-
-// Sets libtorch/oneDNN (OpenMP) and OpenBLAS to `n` threads.
-void set_threads(int n) {
-  at::set_num_threads(n);
-  using SetThreads = void (*)(int);
-  static auto openblas = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-  if (openblas) openblas(n);
-}
 
 std::vector<float> to_vector(const torch::Tensor& t) {
   const torch::Tensor c = t.to(torch::kCPU, torch::kFloat32).contiguous();
@@ -169,7 +161,7 @@ class ResNetEncoder final : public Encoder {
     out.rows = images.count;
     out.dim = embeddingSize();
     out.values.resize(static_cast<std::size_t>(out.rows * out.dim));
-    set_threads(opts_.threads);
+    setCpuThreads(opts_.threads);
     for (std::int64_t begin = 0; begin < images.count; begin += opts_.batch_size) {
       const std::int64_t n = std::min<std::int64_t>(opts_.batch_size, images.count - begin);
       ImagesView chunk = images.slice(begin, n);

@@ -8,4 +8,4 @@ add_library(policy STATIC
   bc_policy.cpp
   observation.cpp
 )
-target_link_libraries(policy PUBLIC torch Threads::Threads)
+target_link_libraries(policy PUBLIC torch cpu_threads Threads::Threads)

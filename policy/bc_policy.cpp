@@ -2,12 +2,13 @@
 
 #include "policy/bc_policy.h"
 
+#include "encoder/cpu_threads.h"
+
 #include <torch/torch.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <dlfcn.h>
 #include <filesystem>
 #include <random>
 #include <stdexcept>
@@ -65,15 +66,6 @@ struct NetImpl : torch::nn::Module {
 };
 TORCH_MODULE(Net);
 
-// libtorch's set_num_threads does not reach OpenBLAS's own thread pool (Debian's libtorch uses
-// OpenBLAS for GEMM); its spinning threads slowed these small MLPs down 4x on 2 busy cores.
-void setThreads(int n) {
-  torch::set_num_threads(n);
-  using SetThreads = void (*)(int);
-  static auto openblas = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-  if (openblas) openblas(n);
-}
-
 void checkConfig(const PolicyConfig& c) {
   if (c.input_dim < 1 || c.action_dim < 1)
     throw std::invalid_argument("policy: input_dim and action_dim must be positive, got " + std::to_string(c.input_dim) +
@@ -92,7 +84,7 @@ struct BcPolicy::Impl {
 
 BcPolicy::BcPolicy(const PolicyConfig& config) : config_(config), impl_(std::make_unique<Impl>()) {
   checkConfig(config_);
-  setThreads(config_.threads);
+  setCpuThreads(config_.threads);
   torch::manual_seed(config_.seed);
   impl_->net = Net(config_);
 }
@@ -121,7 +113,7 @@ TrainStats BcPolicy::train(const std::vector<DemoData>& demos, const std::functi
     std::copy(demos[k].inputs.begin(), demos[k].inputs.end(), x.data_ptr<float>() + offset[k] * d);
     std::copy(demos[k].actions.begin(), demos[k].actions.end(), y.data_ptr<float>() + offset[k] * a);
   }
-  setThreads(config_.threads);
+  setCpuThreads(config_.threads);
   torch::manual_seed(config_.seed);
   auto& net = impl_->net;
   if (config_.standardize) {
@@ -166,7 +158,7 @@ TrainStats BcPolicy::train(const std::vector<DemoData>& demos, const std::functi
 std::vector<float> BcPolicy::act(const float* inputs, int64_t rows) const {
   std::vector<float> out(static_cast<size_t>(rows * config_.action_dim));
   if (rows == 0) return out;
-  setThreads(config_.threads);
+  setCpuThreads(config_.threads);
   torch::NoGradGuard guard;
   impl_->net->eval();
   torch::Tensor x = torch::from_blob(const_cast<float*>(inputs), {rows, config_.input_dim}, torch::kFloat);

@@ -3,6 +3,7 @@
 
 #include "encoder/pretrain/pretrain.h"
 
+#include "encoder/cpu_threads.h"
 #include "encoder/datasets/clip_dataset.h"
 #include "encoder/encoder.h"
 #include "encoder/resnet.h"
@@ -716,7 +717,6 @@ void exportBackbone(const ResNet& backbone, int size, int threads, const std::st
   std::remove(tmp.c_str());
 }
 
-void setThreads(int n) { at::set_num_threads(n); }
 
 // Opens a state file and reads its run settings.
 Config readStateConfig(torch::serialize::InputArchive& ar, const std::string& path) {
@@ -767,7 +767,7 @@ PretrainResult pretrain(const PretrainOptions& o, const StepCallback& on_step) {
   if (c.head_hidden < 1 || c.moco_queue < 1 || c.moco_dim < 1 || c.vicreg_expander < 1)
     throw std::runtime_error("head, queue and expander sizes must be positive");
 
-  setThreads(c.threads);
+  setCpuThreads(c.threads);
   Data data = loadData(o.data, o.objective, o.mark, o.size);
   c.keypoints = data.keypoints;
   c.verbs = data.verbs;
@@ -846,7 +846,7 @@ MotionModel loadMotionModel(const std::string& state_path, int threads, Data dat
   if (data.keypoints && data.keypoints != m.config.keypoints)
     throw std::runtime_error("clip dataset has K = " + std::to_string(data.keypoints) + " but " + state_path +
                              " was trained with K = " + std::to_string(m.config.keypoints));
-  setThreads(threads);
+  setCpuThreads(threads);
   m.trainer = std::make_unique<Trainer>(m.config, std::move(data));
   std::vector<float> losses;
   m.trainer->load(ar, losses, state_path);
@@ -902,7 +902,7 @@ double objectiveLoss(const std::string& state_path, const std::string& data_dir,
   Data data = loadData(data_dir, cfg.objective, cfg.mark, cfg.size);
   if (data.keypoints != cfg.keypoints || data.verbs != cfg.verbs)
     throw std::runtime_error("clip dataset " + data_dir + " does not match the keypoints/verbs of " + state_path);
-  setThreads(threads);
+  setCpuThreads(threads);
   Trainer trainer(cfg, std::move(data));
   std::vector<float> losses;
   trainer.load(ar, losses, state_path);
