@@ -16,22 +16,23 @@ namespace {
 struct PerfEvalArgs {
   std::string tasks = "all";
   EncoderCli encoder;
-  int envs = 10, episodes = 10, size = 64;
+  int envs = 10, episodes = 10, size = 64, sim_threads = 2;
 };
 
 void run(const PerfEvalArgs& a) {
   using clock = std::chrono::steady_clock;
-  if (a.envs < 1 || a.episodes < 1) throw std::invalid_argument("--envs and --episodes must be at least 1");
+  if (a.envs < 1 || a.episodes < 1 || a.sim_threads < 1)
+    throw std::invalid_argument("--envs, --episodes and --sim-threads must be at least 1");
   setRendererThreads(1, true);
   EncoderCli ec = a.encoder;
   if (ec.batch < a.envs) ec.batch = a.envs;
   auto encoder = ec.make();
   RenderOptions render;
   render.width = render.height = a.size;
-  std::printf("bench perf eval: %s (%s, %d threads), %d envs side by side, %d episodes, %dx%d frames, untrained "
-              "protocol head, LP_NUM_THREADS=1\n\n",
-              a.encoder.spec.c_str(), encoder->backendName().c_str(), encoder->options().threads, a.envs, a.episodes,
-              a.size, a.size);
+  std::printf("bench perf eval: %s (%s, %d threads), %d envs side by side stepped by %d threads, %d episodes, %dx%d "
+              "frames, untrained protocol head, LP_NUM_THREADS=1\n\n",
+              a.encoder.spec.c_str(), encoder->backendName().c_str(), encoder->options().threads, a.envs, a.sim_threads,
+              a.episodes, a.size, a.size);
   std::printf("| task | policy steps | eval frames/s | encoder share of eval time | encoder-only frames/s (same batches) |\n");
   std::printf("|---|---:|---:|---:|---:|\n");
   for (const auto& id : selectTasks(a.tasks)) {
@@ -47,6 +48,7 @@ void run(const PerfEvalArgs& a) {
     EvalSetup setup;
     setup.render = render;
     setup.encoder = encoder.get();
+    setup.sim_threads = a.sim_threads;
     setup.on_batch = [&](const Images& im) { batches.push_back(im); };
     std::vector<uint64_t> seeds;
     for (int i = 0; i < a.episodes; ++i) seeds.push_back(1000000 + static_cast<uint64_t>(i));
@@ -71,6 +73,7 @@ CommandRegistration reg([](CLI::App& app) {
   a->encoder.spec = "resnet18:random";
   a->encoder.addTo(*cmd, false);
   cmd->add_option("--envs", a->envs, "environments stepped side by side")->capture_default_str();
+  cmd->add_option("--sim-threads", a->sim_threads, "threads stepping the envs between encoder batches")->capture_default_str();
   cmd->add_option("--episodes", a->episodes, "episodes per task")->capture_default_str();
   cmd->add_option("--size", a->size, "rendered image side in pixels")->check(CLI::Range(8, 4096))->capture_default_str();
   cmd->callback([a]() { run(*a); });

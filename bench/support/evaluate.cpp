@@ -1,6 +1,9 @@
 #include "bench/support/evaluate.h"
 
+#include <algorithm>
 #include <chrono>
+#include <exception>
+#include <thread>
 #include <cstring>
 #include <stdexcept>
 
@@ -121,11 +124,40 @@ EvalResult evaluatePolicy(std::vector<std::unique_ptr<Task>>& envs, const EvalSe
 
     const std::vector<float> actions = policy.act(rows.data(), n);
     const int64_t a = policy.config().action_dim;
+    // Step the running envs, each on one thread (envs and their renderers are independent); the
+    // results are then taken in env order, so episodes start on the same envs for any count.
+    std::vector<StepResult> stepped(static_cast<size_t>(n));
+    auto stepRange = [&](int64_t first, int64_t stride) {
+      for (int64_t i = first; i < n; i += stride) {
+        Eigen::VectorXd action(a);
+        for (int64_t j = 0; j < a; ++j) action[j] = actions[i * a + j];
+        stepped[static_cast<size_t>(i)] = envs[active[i]]->step(action);
+      }
+    };
+    const int64_t workers = std::clamp<int64_t>(setup.sim_threads, 1, n);
+    {
+      std::vector<std::thread> pool;
+      std::vector<std::exception_ptr> errors(static_cast<size_t>(workers));
+      for (int64_t t = 1; t < workers; ++t)
+        pool.emplace_back([&, t] {
+          try {
+            stepRange(t, workers);
+          } catch (...) {
+            errors[static_cast<size_t>(t)] = std::current_exception();
+          }
+        });
+      try {
+        stepRange(0, workers);
+      } catch (...) {
+        errors[0] = std::current_exception();
+      }
+      for (auto& th : pool) th.join();
+      for (auto& err : errors)
+        if (err) std::rethrow_exception(err);
+    }
     for (int64_t i = 0; i < n; ++i) {
       const size_t e = active[i];
-      Eigen::VectorXd action(a);
-      for (int64_t j = 0; j < a; ++j) action[j] = actions[i * a + j];
-      StepResult r = envs[e]->step(action);
+      StepResult& r = stepped[static_cast<size_t>(i)];
       ++result.policy_steps;
       if (r.terminated || r.truncated) {
         const int ep = slots[e].episode;

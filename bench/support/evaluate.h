@@ -19,6 +19,9 @@ struct EvalSetup {
   RenderOptions render;              ///< view, marker, image size of the observations
   Encoder* encoder = nullptr;        ///< frozen encoder; null for a privileged-state policy (no rendering)
   policy::ObservationSpec spec;      ///< how the input row is composed (must match training)
+  /// Threads stepping (simulating and rendering) the envs between encoder batches; each env is
+  /// stepped by one thread, so the outcome does not depend on this count.
+  int sim_threads = 1;
   /// Called with every batch of frames before it is encoded (e.g. to time the encoder alone).
   std::function<void(const Images&)> on_batch;
 };
@@ -41,7 +44,8 @@ int64_t observationEmbedDim(const Encoder& encoder, const TaskInfo& info);
 /// Runs one episode per seed on the tasks in `envs` (all of one task id; an episode starts on the
 /// first free env, in seed order). Each step renders every running env, encodes their frames as one
 /// batch per camera, composes the inputs, runs the policy on them as one batch and steps each env.
-/// The outcome depends only on the seeds, the policy, the setup and envs.size().
+/// The outcome depends only on the seeds, the policy, the setup (but not its thread count) and
+/// envs.size().
 /// `on_episode` (if given) is called after each finished episode.
 EvalResult evaluatePolicy(std::vector<std::unique_ptr<Task>>& envs, const EvalSetup& setup,
                           const policy::BcPolicy& policy, const std::vector<uint64_t>& seeds,

@@ -39,7 +39,7 @@ struct RunConfig {
   uint64_t eval_seed = 1000000;                       ///< run r evaluates on eval_seed + r * 100000 + i
   int threads = 1;                                    ///< libtorch threads of the policy (1 is fastest for these small MLPs)
   int encoder_threads = 2;                            ///< encoder threads
-  int sim_threads = 2;                                ///< threads generating demonstrations
+  int sim_threads = 2;                                ///< threads generating demonstrations and stepping evaluation envs
   bool save_policies = false;                         ///< keep each trained policy under <out>/policies
 
   /// The ablation label of records: `ablation` if set, else "temp" / "mark" / "full".

@@ -327,6 +327,7 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
       setup.render = render;
       setup.encoder = encoder;
       setup.spec = spec;
+      setup.sim_threads = c.sim_threads;
       const EvalResult er = evaluatePolicy(envs, setup, bc, seeds);
 
       nlohmann::json j = {{"encoder", run.encoder},

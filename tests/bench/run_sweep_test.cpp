@@ -1,6 +1,6 @@
 // bench run / report / regress end to end through the bench executable: resume after a kill
 // redoes nothing finished and gives the same records as an uninterrupted run; same seeds give
-// the same results; regress fires on a real drop and not on noise; report aggregates by hand.
+// the same results (whatever the thread count stepping the envs); regress fires on a real drop and not on noise; report aggregates by hand.
 
 #include "bench/support/sweep.h"
 
@@ -144,7 +144,8 @@ TEST_F(Sweep, VisualPolicyIsDeterministic) {
                         "--set encoder_input_size=32 --cache '" + (dir_ / "cache").string() + "' --out ";
   ASSERT_EQ(bench(a + "'" + (dir_ / "v1").string() + "'").status, 0);
   ASSERT_EQ(bench(a + "'" + (dir_ / "v2").string() + "' --temp").status, 0);
-  ASSERT_EQ(bench(a + "'" + (dir_ / "v3").string() + "'").status, 0);
+  // Evaluation envs stepped by 1 thread instead of 2: the same record, byte for byte.
+  ASSERT_EQ(bench(a + "'" + (dir_ / "v3").string() + "' --set sim_threads=1").status, 0);
   const auto v1 = readAll(dir_ / "v1"), v3 = readAll(dir_ / "v3");
   ASSERT_EQ(v1.size(), 1u);
   EXPECT_EQ(v1, v3);
