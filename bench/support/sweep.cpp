@@ -119,7 +119,7 @@ std::string ensureDemos(const RunConfig& c, const std::string& cache, const Task
                         int count) {
   const std::string name = fileStem(info.id) + "_" + c.view + (c.mark ? "_mark" : "") + "_" +
                            std::to_string(c.image_size) + "_s" + std::to_string(c.demo_seed) + "_n" +
-                           std::to_string(count) + ".hdf5";
+                           std::to_string(count) + "_r" + std::to_string(info.revision) + ".hdf5";
   const std::string path = (fs::path(cache) / "demos" / name).string();
   if (fs::exists(path)) {
     DemoReader check(path);  // throws naming the file when damaged

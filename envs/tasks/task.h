@@ -29,6 +29,9 @@ struct TaskInfo {
   int action_dim = 0;
   int success_steps = 0;             ///< the episode succeeds once the predicate held on more than this many policy steps
   double env_step_seconds = 0;       ///< simulated time of one env step (s)
+  /// Raised whenever the task's dynamics, expert or observations change, so that demonstrations
+  /// cached by an older revision are not reused.
+  int revision = 1;
 };
 
 /// What the policy sees after reset or a step.

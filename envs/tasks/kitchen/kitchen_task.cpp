@@ -33,6 +33,7 @@ KitchenTask::KitchenTask(const std::string& id, int horizon, const std::vector<s
   info_.action_dim = 9;
   info_.success_steps = 5;
   info_.env_step_seconds = 0.08;
+  info_.revision = 2;  // 2: the expert steps from the measured joint positions, not the servo targets
   info_.cameras = cameras;
   auto scene = std::make_shared<Scene>();
   scene->timestep = 0.008;
@@ -121,7 +122,7 @@ Eigen::VectorXd KitchenTask::expertMove(const Eigen::Isometry3d& goal, double fi
       solution = q;
     }
   }
-  const Eigen::VectorXd current = robot_->armTargets(*world_);
+  const Eigen::VectorXd current = robot_->armPositions(*world_);
   const Eigen::VectorXd q = current + (solution - current).cwiseMax(-max_joint_step).cwiseMin(max_joint_step);
   return controller_->normalize(q, finger);
 }
