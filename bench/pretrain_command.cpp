@@ -40,7 +40,10 @@ void run(PretrainArgs& a) {
   std::printf("%s: steps %d..%zu in %.1f s (%.2f steps/s); loss mean of first %zu steps %.6g, last %zu steps %.6g\n",
               a.objective.c_str(), r.start_step + 1, n, r.seconds, r.steps_per_second, w, meanOf(r.losses, 0, w), w,
               meanOf(r.losses, n - w, n));
-  std::printf("wrote %s (encoder: motion=%s), %s, %s%s\n", r.checkpoint.c_str(), r.checkpoint.c_str(), r.state.c_str(),
+  // The spec prefix names the objective (motion and action both make the method's encoder).
+  const std::string prefix =
+      a.options.objective == Objective::motion || a.options.objective == Objective::action ? "motion" : a.objective;
+  std::printf("wrote %s (encoder: %s=%s), %s, %s%s\n", r.checkpoint.c_str(), prefix.c_str(), r.checkpoint.c_str(), r.state.c_str(),
               r.loss_csv.c_str(), r.loss_png.empty() ? "" : (", " + r.loss_png).c_str());
   if (!r.plot_warning.empty()) std::fprintf(stderr, "bench pretrain: warning: loss plot not written: %s\n", r.plot_warning.c_str());
   if (!a.eval_data.empty()) {

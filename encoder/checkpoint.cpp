@@ -518,6 +518,10 @@ std::string to_string(CheckpointFormat f) {
 
 ImportedCheckpoint importCheckpoint(const std::string& path, CheckpointFormat format) {
   const Obj root = read_torch_save(path);
+  // The project's own checkpoints (bench pretrain writes them for every objective) load under any
+  // prefix, so that mocov2=PATH names a backbone this project pretrained with MoCo v2.
+  if (const Obj tag = lookup(root, "format"); tag && tag->kind == PyObj::Str && tag->s == "motionbench-encoder")
+    format = CheckpointFormat::motion;
   const std::string fmt = to_string(format);
   ImportedCheckpoint out;
   switch (format) {

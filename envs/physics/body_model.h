@@ -21,6 +21,10 @@ struct Geometry {
   std::string mesh_file;                 ///< mesh only: the file it came from
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< element pose in the link frame
   Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};              ///< visual color, components in [0, 1]
+  /// Procedural surface pattern the renderer draws over `rgba` in RGB images (Plain: none).
+  enum class Pattern { Plain, Checker, Stripes, Speckle };
+  Pattern pattern = Pattern::Plain;
+  double pattern_period = 0.05;  ///< pattern repeat length (m), along the element frame's axes
 };
 
 enum class JointType { Fixed, Revolute, Prismatic, Floating };

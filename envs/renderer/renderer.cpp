@@ -31,17 +31,9 @@ constexpr int kSphereSlices = 24;
 constexpr int kSphereStacks = 16;
 constexpr int kCylinderSlices = 24;
 
-// Background of rgb images (RGB in [0, 1]): a neutral mid grey, (153, 153, 153) in 8 bits.
-constexpr float kBackground[4] = {0.6f, 0.6f, 0.6f, 1.0f};
-
-// Light rig, fixed in the world frame: a key light from above, a weaker fill light from the
-// other side, and a global ambient term. Directions point from the scene towards the light.
-constexpr float kAmbient[4] = {0.30f, 0.30f, 0.30f, 1.0f};
-constexpr float kKeyDirection[4] = {0.35f, 0.25f, 1.0f, 0.0f};
-constexpr float kKeyDiffuse[4] = {0.60f, 0.60f, 0.60f, 1.0f};
+// Specular terms of the light rig (its directions, diffuse and ambient terms and the background
+// are RenderOptions::lighting).
 constexpr float kKeySpecular[4] = {0.35f, 0.35f, 0.35f, 1.0f};
-constexpr float kFillDirection[4] = {-0.6f, -0.7f, 0.45f, 0.0f};
-constexpr float kFillDiffuse[4] = {0.30f, 0.30f, 0.30f, 1.0f};
 constexpr float kFillSpecular[4] = {0.0f, 0.0f, 0.0f, 1.0f};
 constexpr float kMaterialSpecular[4] = {0.25f, 0.25f, 0.25f, 1.0f};
 constexpr float kMaterialShininess = 24.0f;
@@ -202,6 +194,8 @@ struct Renderer::Impl {
     std::array<GLubyte, 4> id{};           ///< segmentation color: (body + 1, link + 1), 16 bits each
     bool robot = false;                    ///< LinkRole::Robot: hidden by View::NoRobot
     bool cull = false;                     ///< closed, outward-wound surface: back faces culled
+    Geometry::Pattern pattern = Geometry::Pattern::Plain;
+    float period = 0.05f;                  ///< pattern period (m)
   };
   enum class Pass { Color, Depth, Segmentation };
 
@@ -215,6 +209,7 @@ struct Renderer::Impl {
   std::vector<std::pair<int, int>> slots;  ///< (body, link) of each pose slot
   std::vector<Eigen::Matrix4d> poses;      ///< per frame: link frame in the world frame
   std::vector<uint32_t> rgba_scratch;      ///< segmentation readback
+  std::array<GLuint, 4> textures{};        ///< per Geometry::Pattern (Plain: unused)
 
   /// Makes the context current in the calling thread with a width x height buffer.
   void bind(int w, int h) {
@@ -269,18 +264,73 @@ struct Renderer::Impl {
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, kMaterialSpecular);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, kMaterialShininess);
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, kAmbient);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
     const float black[4] = {0, 0, 0, 1};
     glLightfv(GL_LIGHT0, GL_AMBIENT, black);
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, kKeyDiffuse);
     glLightfv(GL_LIGHT0, GL_SPECULAR, kKeySpecular);
     glLightfv(GL_LIGHT1, GL_AMBIENT, black);
-    glLightfv(GL_LIGHT1, GL_DIFFUSE, kFillDiffuse);
     glLightfv(GL_LIGHT1, GL_SPECULAR, kFillSpecular);
     glEnable(GL_LIGHT0);
     glEnable(GL_LIGHT1);
+  }
+
+  /// One 64 x 64 luminance texture per pattern, values in [0.55, 1] (they darken the lit color):
+  /// a 2 x 2 checker, two stripes, and a fixed pseudo-random speckle. Repeats over one period.
+  void buildTextures() {
+    constexpr int n = 64;
+    glGenTextures(static_cast<GLsizei>(textures.size()), textures.data());
+    std::vector<GLubyte> texels(n * n);
+    for (int p = 1; p < static_cast<int>(textures.size()); ++p) {
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+          double v = 1.0;
+          if (p == static_cast<int>(Geometry::Pattern::Checker)) v = ((x / (n / 2)) + (y / (n / 2))) % 2 ? 0.62 : 1.0;
+          if (p == static_cast<int>(Geometry::Pattern::Stripes)) v = (x / (n / 4)) % 2 ? 0.7 : 1.0;
+          if (p == static_cast<int>(Geometry::Pattern::Speckle)) {
+            uint32_t h = static_cast<uint32_t>(x * 73856093u) ^ static_cast<uint32_t>(y * 19349663u);
+            h = (h ^ (h >> 13)) * 0x5bd1e995u;
+            h ^= h >> 15;
+            v = 0.55 + 0.45 * ((h & 0xff) / 255.0);
+          }
+          texels[static_cast<size_t>(y) * n + x] = static_cast<GLubyte>(std::lround(255.0 * v));
+        }
+      glBindTexture(GL_TEXTURE_2D, textures[p]);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, n, n, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels.data());
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+  }
+
+  /// Turns the pattern of `item` on (texture coordinates from its element-frame position, so
+  /// every face shows it: s follows x and z, t follows y and z) or off.
+  void setPattern(const Item& item, bool& textured) {
+    const bool want = item.pattern != Geometry::Pattern::Plain;
+    if (want) {
+      const float k = 1.0f / item.period;
+      const float s_plane[4] = {k, 0.0f, 0.5f * k, 0.0f}, t_plane[4] = {0.0f, k, 0.8f * k, 0.0f};
+      glTexGenfv(GL_S, GL_OBJECT_PLANE, s_plane);
+      glTexGenfv(GL_T, GL_OBJECT_PLANE, t_plane);
+      glBindTexture(GL_TEXTURE_2D, textures[static_cast<size_t>(item.pattern)]);
+    }
+    if (want != textured) {
+      textured = want;
+      if (want) {
+        glEnable(GL_TEXTURE_2D);
+        glEnable(GL_TEXTURE_GEN_S);
+        glEnable(GL_TEXTURE_GEN_T);
+      } else {
+        glDisable(GL_TEXTURE_2D);
+        glDisable(GL_TEXTURE_GEN_S);
+        glDisable(GL_TEXTURE_GEN_T);
+      }
+    }
   }
 
   void buildItems() {
@@ -318,6 +368,8 @@ struct Renderer::Impl {
           item.id = {GLubyte(bid & 0xff), GLubyte(bid >> 8), GLubyte(lid & 0xff), GLubyte(lid >> 8)};
           item.robot = spec.role(static_cast<int>(l)) == LinkRole::Robot;
           item.cull = closedOutward(g);
+          item.pattern = g.pattern;
+          item.period = static_cast<float>(std::max(1e-4, g.pattern_period));
           glNewList(item.list, GL_COMPILE);
           emitGeometry(g);
           glEndList();
@@ -341,7 +393,7 @@ struct Renderer::Impl {
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glEnable(GL_LIGHTING);
         glShadeModel(GL_SMOOTH);
-        glClearColor(kBackground[0], kBackground[1], kBackground[2], kBackground[3]);
+        glClearColor(options.lighting.background[0], options.lighting.background[1], options.lighting.background[2], 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         break;
       case Pass::Depth:
@@ -363,15 +415,23 @@ struct Renderer::Impl {
     glMatrixMode(GL_MODELVIEW);
     if (pass == Pass::Color) {
       glLoadMatrixd(view.data());  // light directions are given in the world frame
-      glLightfv(GL_LIGHT0, GL_POSITION, kKeyDirection);
-      glLightfv(GL_LIGHT1, GL_POSITION, kFillDirection);
+      const Lighting& l = options.lighting;
+      auto rgba = [](const std::array<float, 3>& c) { return std::array<float, 4>{c[0], c[1], c[2], 1.0f}; };
+      auto dir = [](const std::array<float, 3>& d) { return std::array<float, 4>{d[0], d[1], d[2], 0.0f}; };
+      glLightModelfv(GL_LIGHT_MODEL_AMBIENT, rgba(l.ambient).data());
+      glLightfv(GL_LIGHT0, GL_DIFFUSE, rgba(l.key).data());
+      glLightfv(GL_LIGHT1, GL_DIFFUSE, rgba(l.fill).data());
+      glLightfv(GL_LIGHT0, GL_POSITION, dir(l.key_direction).data());
+      glLightfv(GL_LIGHT1, GL_POSITION, dir(l.fill_direction).data());
     }
 
     for (size_t s = 0; s < slots.size(); ++s)
       poses[s] = view * world.linkPose(slots[s].first, slots[s].second).matrix();
     const bool hide_robot = options.view == View::NoRobot;
-    bool culling = false;
+    bool culling = false, textured = true;
     glDisable(GL_CULL_FACE);
+    const Item plain;
+    setPattern(plain, textured);  // off
     for (const Item& item : items) {
       if (hide_robot && item.robot) continue;
       if (item.cull != culling) {
@@ -383,12 +443,15 @@ struct Renderer::Impl {
       }
       const Eigen::Matrix4d model_view = poses[item.slot] * item.origin;
       glLoadMatrixd(model_view.data());
-      if (pass == Pass::Color)
+      if (pass == Pass::Color) {
+        setPattern(item, textured);
         glColor4f(item.rgba[0], item.rgba[1], item.rgba[2], item.rgba[3]);
+      }
       else if (pass == Pass::Segmentation)
         glColor4ub(item.id[0], item.id[1], item.id[2], item.id[3]);
       glCallList(item.list);
     }
+    setPattern(plain, textured);
   }
 
   void checkError(const char* what) {
@@ -409,6 +472,7 @@ Renderer::Renderer(std::shared_ptr<const Scene> scene) : impl_(std::make_unique<
   try {
     Impl::Binding binding(*impl_, 224, 224);
     impl_->setStaticState();
+    impl_->buildTextures();
     impl_->buildItems();
     impl_->checkError("Renderer construction");
   } catch (...) {
@@ -423,6 +487,7 @@ Renderer::~Renderer() {
   try {
     Impl::Binding binding(*impl_, std::max(1, impl_->width), std::max(1, impl_->height));
     if (impl_->list_count > 0) glDeleteLists(impl_->list_base, impl_->list_count);
+    glDeleteTextures(static_cast<GLsizei>(impl_->textures.size()), impl_->textures.data());
   } catch (...) {
   }
   std::lock_guard<std::mutex> lock(osmesaMutex());

@@ -3,7 +3,7 @@
 // Rendering reads the World; it never changes the physics.
 //
 // Every visual of every link is drawn at World::linkPose(body, link) * Geometry::origin with
-// fixed-function OpenGL (two directional lights fixed in the world frame plus ambient; material
+// fixed-function OpenGL (RenderOptions::lighting: two directional lights fixed in the world frame plus ambient; material
 // color Geometry::rgba, alpha ignored). The same World state gives bit-identical images, whatever
 // LP_NUM_THREADS is. Closed surfaces (boxes, spheres, cylinders, and meshes that are closed and
 // wound counter-clockwise seen from outside) are drawn with back faces culled, so a camera inside

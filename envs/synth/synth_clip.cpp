@@ -93,6 +93,34 @@ const std::vector<std::string>& synthVerbs() {
 
 int synthKeypoints() { return 27; }
 
+namespace {
+
+// Lighting of one clip: a key light anywhere around the scene 30-80 degrees up, warmer or cooler,
+// a weaker fill light from the other side, ambient and background levels; all in world frame.
+Lighting sampleLighting(std::mt19937_64& rng) {
+  Lighting l;
+  auto direction = [](double azimuth, double elevation) {
+    return std::array<float, 3>{float(std::cos(elevation) * std::cos(azimuth)), float(std::cos(elevation) * std::sin(azimuth)),
+                                float(std::sin(elevation))};
+  };
+  const double azimuth = sampleUniform(rng, 0.0, 2 * M_PI);
+  l.key_direction = direction(azimuth, sampleUniform(rng, 30.0, 80.0) * M_PI / 180);
+  l.fill_direction = direction(azimuth + M_PI + sampleUniform(rng, -0.6, 0.6), sampleUniform(rng, 10.0, 50.0) * M_PI / 180);
+  const double key = sampleUniform(rng, 0.35, 0.8), fill = sampleUniform(rng, 0.1, 0.35);
+  const double warmth = sampleUniform(rng, -1.0, 1.0);  // > 0: warmer (redder) light
+  const std::array<double, 3> tint{1 + 0.15 * warmth, 1.0, 1 - 0.15 * warmth};
+  const double ambient = sampleUniform(rng, 0.15, 0.4), background = sampleUniform(rng, 0.35, 0.8);
+  for (int c = 0; c < 3; ++c) {
+    l.key[c] = float(std::min(1.0, key * tint[c]));
+    l.fill[c] = float(std::min(1.0, fill * tint[c]));
+    l.ambient[c] = float(ambient);
+    l.background[c] = float(std::min(1.0, background * (1 + 0.5 * (tint[c] - 1))));
+  }
+  return l;
+}
+
+}  // namespace
+
 Clip makeSynthClip(uint64_t seed, int verb_class, const SynthOptions& o) {
   if (verb_class < 0 || verb_class >= static_cast<int>(synthVerbs().size()))
     throw std::invalid_argument("synthetic verb class " + std::to_string(verb_class) + " out of range");
@@ -150,6 +178,17 @@ Clip makeSynthClip(uint64_t seed, int verb_class, const SynthOptions& o) {
   hand_spec.roles.assign(hand_model.body->links.size(), LinkRole::Robot);  // hidden by the no-robot view
   const int hand = static_cast<int>(scene->bodies.size());
   scene->bodies.push_back(hand_spec);
+  // Surface textures: each visual of the table, the distractors and the object gets a plain,
+  // checker, striped or speckled surface, 2-12 cm per repeat.
+  for (int b = 0; b < hand; ++b) {
+    auto model = std::make_shared<BodyModel>(*scene->bodies[b].model);
+    for (LinkModel& l : model->links)
+      for (Geometry& g : l.visuals) {
+        g.pattern = static_cast<Geometry::Pattern>(rng() % 4);
+        g.pattern_period = sampleUniform(rng, 0.02, 0.12);
+      }
+    scene->bodies[b].model = model;
+  }
   World world(scene);
   Renderer renderer(scene);
 
@@ -243,6 +282,7 @@ Clip makeSynthClip(uint64_t seed, int verb_class, const SynthOptions& o) {
   clip.fy = clip.fx = 0.5 * o.size / std::tan(cam.fovy_deg * M_PI / 360.0);
   clip.cx = clip.cy = 0.5 * o.size;
   RenderOptions hidden, drawn;
+  hidden.lighting = drawn.lighting = sampleLighting(rng);
   hidden.view = View::NoRobot;
   hidden.width = hidden.height = drawn.width = drawn.height = o.size;
   const Eigen::Isometry3d view = cam.view();
