@@ -91,7 +91,9 @@ BcPolicy::BcPolicy(const PolicyConfig& config) : config_(config), impl_(std::mak
 
 BcPolicy::~BcPolicy() = default;
 
-TrainStats BcPolicy::train(const std::vector<DemoData>& demos, const std::function<void(int64_t)>& on_step) {
+TrainStats BcPolicy::train(const std::vector<DemoData>& demos, const std::function<void(int64_t)>& on_step,
+                           int64_t every) {
+  if (every < 1) throw std::invalid_argument("policy: callback interval must be at least 1, got " + std::to_string(every));
   if (demos.empty()) throw std::invalid_argument("policy: no demonstrations to train on");
   const int64_t d = config_.input_dim, a = config_.action_dim;
   int64_t total = 0;
@@ -147,7 +149,11 @@ TrainStats BcPolicy::train(const std::vector<DemoData>& demos, const std::functi
     if (!std::isfinite(l)) throw std::runtime_error("policy: training loss became " + std::to_string(l) + " at step " + std::to_string(step));
     if (step < window) first += l;
     if (step >= config_.steps - window) last += l;
-    if (on_step && ((step + 1) % 1000 == 0 || step + 1 == config_.steps)) on_step(step + 1);
+    if (on_step && ((step + 1) % every == 0 || step + 1 == config_.steps)) {
+      on_step(step + 1);
+      net->train();  // act() switched to evaluation mode
+      setCpuThreads(config_.threads);
+    }
   }
   net->eval();
   stats.first_loss = first / window;

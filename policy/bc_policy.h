@@ -62,9 +62,11 @@ class BcPolicy {
 
   /// Trains for config.steps Adam steps on MSE; each sample draws a demonstration uniformly, then a
   /// step uniformly within it (std::mt19937_64 seeded with config.seed). `on_step(done)` is called
-  /// every 1000 steps and at the end, if given. Throws std::invalid_argument for empty data or rows
-  /// of the wrong size.
-  TrainStats train(const std::vector<DemoData>& demos, const std::function<void(int64_t)>& on_step = {});
+  /// every `every` steps and at the end, if given; it may run the policy (act), training resumes in
+  /// training mode after it. Throws std::invalid_argument for empty data, rows of the wrong size or
+  /// `every` < 1.
+  TrainStats train(const std::vector<DemoData>& demos, const std::function<void(int64_t)>& on_step = {},
+                   int64_t every = 1000);
   /// Actions for `rows` input rows (rows x input_dim, row-major), each in [-1, 1]: rows x action_dim.
   std::vector<float> act(const float* inputs, int64_t rows) const;
 

@@ -150,6 +150,7 @@ const std::map<std::string, Setter>& setters() {
       {"eval_episodes", {"an integer 1..100000", [](RunConfig& c, const YAML::Node& n) {
                            c.eval_episodes = static_cast<int>(asInt(n, 1, 99999));
                          }}},
+      {"eval_every", {"an integer 0..10000000", [](RunConfig& c, const YAML::Node& n) { c.eval_every = asInt(n, 0, 10000000); }}},
       {"eval_envs", {"an integer 1..256", [](RunConfig& c, const YAML::Node& n) { c.eval_envs = static_cast<int>(asInt(n, 1, 256)); }}},
       {"demo_seed", {"an integer >= 0", [](RunConfig& c, const YAML::Node& n) {
                        c.demo_seed = static_cast<uint64_t>(asInt(n, 0, int64_t(1) << 62));
@@ -209,7 +210,7 @@ const std::vector<std::string>& runConfigKeys() {
   static const std::vector<std::string> keys = {
       "tasks", "encoders", "demos", "seeds", "cache", "view", "mark", "temp", "ablation", "image_size",
       "encoder_input_size", "precision", "encoder_batch", "head", "proprio", "train_steps", "max_demos", "lr",
-      "batch", "eval_episodes", "eval_envs", "demo_seed", "eval_seed", "threads", "encoder_threads", "sim_threads", "save_policies"};
+      "batch", "eval_episodes", "eval_every", "eval_envs", "demo_seed", "eval_seed", "threads", "encoder_threads", "sim_threads", "save_policies"};
   return keys;
 }
 
@@ -258,6 +259,7 @@ void emitBody(YAML::Emitter& e, const RunConfig& c, bool axes) {
   e << YAML::Key << "lr" << YAML::Value << lr;
   e << YAML::Key << "batch" << YAML::Value << c.batch;
   e << YAML::Key << "eval_episodes" << YAML::Value << c.eval_episodes;
+  if (c.eval_every > 0) e << YAML::Key << "eval_every" << YAML::Value << c.eval_every;
   e << YAML::Key << "eval_envs" << YAML::Value << c.eval_envs;
   e << YAML::Key << "demo_seed" << YAML::Value << c.demo_seed;
   e << YAML::Key << "eval_seed" << YAML::Value << c.eval_seed;

@@ -35,6 +35,9 @@ struct RunConfig {
   int batch = 128;                                    ///< samples per gradient step
   int eval_episodes = 100;                            ///< evaluation episodes per run
   int eval_envs = 10;                                 ///< environments stepped side by side in evaluation
+  /// 0: the trained policy is evaluated once, at the end. N > 0: it is also evaluated every N
+  /// training steps and the run's success rate is the best of these (R3M's protocol).
+  int64_t eval_every = 0;
   uint64_t demo_seed = 0;                             ///< seed of the first demonstration episode
   uint64_t eval_seed = 1000000;                       ///< run r evaluates on eval_seed + r * 100000 + i
   int threads = 1;                                    ///< libtorch threads of the policy (1 is fastest for these small MLPs)

@@ -313,13 +313,6 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
       pc.seed = static_cast<uint64_t>(run.seed);
       pc.threads = c.threads;
       policy::BcPolicy bc(pc);
-      const policy::TrainStats ts = bc.train(data);
-      const double train_s = std::chrono::duration<double>(clock::now() - t0).count();
-      if (c.save_policies)
-        bc.save((fs::path(out_dir) / "policies" / specStem(run.encoder) / fileStem(task_id) /
-                 (c.view + "_" + ablation + "_d" + std::to_string(run.demos) + "_s" + std::to_string(run.seed) + ".pt"))
-                    .string());
-
       std::vector<uint64_t> seeds;
       for (int i = 0; i < c.eval_episodes; ++i)
         seeds.push_back(c.eval_seed + static_cast<uint64_t>(run.seed) * 100000 + static_cast<uint64_t>(i));
@@ -328,7 +321,28 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
       setup.encoder = encoder;
       setup.spec = spec;
       setup.sim_threads = c.sim_threads;
-      const EvalResult er = evaluatePolicy(envs, setup, bc, seeds);
+      // eval_every > 0: evaluated during training too; the best evaluation counts (R3M's protocol).
+      std::vector<std::pair<int64_t, EvalResult>> evaluations;
+      double eval_s = 0;
+      auto evaluate = [&](int64_t step) {
+        const auto e0 = clock::now();
+        evaluations.emplace_back(step, evaluatePolicy(envs, setup, bc, seeds));
+        eval_s += std::chrono::duration<double>(clock::now() - e0).count();
+      };
+      const policy::TrainStats ts =
+          c.eval_every > 0 ? bc.train(data, evaluate, c.eval_every) : bc.train(data);
+      if (c.eval_every == 0) evaluate(ts.steps);
+      const double train_s = std::chrono::duration<double>(clock::now() - t0).count() - eval_s;
+      if (c.save_policies)
+        bc.save((fs::path(out_dir) / "policies" / specStem(run.encoder) / fileStem(task_id) /
+                 (c.view + "_" + ablation + "_d" + std::to_string(run.demos) + "_s" + std::to_string(run.seed) + ".pt"))
+                    .string());
+      size_t best = evaluations.size() - 1;  // the final evaluation, unless an earlier one did better
+      for (size_t i = 0; i < evaluations.size(); ++i)
+        if (evaluations[i].second.successes > evaluations[best].second.successes) best = i;
+      const EvalResult& er = evaluations[best].second;
+      nlohmann::json over_training = nlohmann::json::array();
+      for (const auto& [step, r] : evaluations) over_training.push_back({step, r.successes});
 
       nlohmann::json j = {{"encoder", run.encoder},
                           {"task", task_id},
@@ -344,6 +358,9 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
                           {"success_rate", er.rate()},
                           {"eval_seeds", {seeds.front(), seeds.back()}},
                           {"eval_policy_steps", er.policy_steps},
+                          {"selection", c.eval_every > 0 ? "best-over-training" : "final"},
+                          {"successes_over_training", over_training},
+                          {"selected_step", evaluations[best].first},
                           {"demo_seeds", {reader.seed(0), reader.seed(run.demos - 1)}},
                           {"train_steps", ts.steps},
                           {"train_loss_first", ts.first_loss},

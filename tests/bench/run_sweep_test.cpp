@@ -5,6 +5,7 @@
 #include "bench/support/sweep.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <chrono>
@@ -150,6 +151,33 @@ TEST_F(Sweep, VisualPolicyIsDeterministic) {
   ASSERT_EQ(v1.size(), 1u);
   EXPECT_EQ(v1, v3);
   EXPECT_NE(readAll(dir_ / "v2").begin()->first, v1.begin()->first) << "+Temp is its own ablation";
+}
+
+TEST_F(Sweep, EvalEveryKeepsTheBestEvaluation) {
+  ASSERT_EQ(bench(args("best", "--set eval_every=200", "--demos 2 --seeds 1")).status, 0);
+  const auto records = readAll(dir_ / "best");
+  ASSERT_EQ(records.size(), 1u);
+  const nlohmann::json j = nlohmann::json::parse(records.begin()->second);
+  EXPECT_EQ(j["selection"], "best-over-training");
+  const auto& over = j["successes_over_training"];
+  ASSERT_EQ(over.size(), 4u);  // after 200, 400, 600 and 800 of the 800 steps
+  int best = -1;
+  int64_t best_step = 0;
+  for (size_t i = 0; i < over.size(); ++i) {
+    EXPECT_EQ(over[i][0].get<int64_t>(), 200 * static_cast<int64_t>(i + 1));
+    if (over[i][1].get<int>() > best || (i + 1 == over.size() && over[i][1].get<int>() == best)) {
+      best = over[i][1].get<int>();
+      best_step = over[i][0].get<int64_t>();
+    }
+  }
+  EXPECT_EQ(j["successes"].get<int>(), best);
+  EXPECT_EQ(j["selected_step"].get<int64_t>(), best_step);
+  // The final evaluation equals a run without eval_every: evaluating does not change training.
+  ASSERT_EQ(bench(args("final", "", "--demos 2 --seeds 1")).status, 0);
+  const nlohmann::json f = nlohmann::json::parse(readAll(dir_ / "final").begin()->second);
+  EXPECT_EQ(f["selection"], "final");
+  EXPECT_EQ(f["successes"].get<int>(), over[3][1].get<int>());
+  EXPECT_DOUBLE_EQ(f["train_loss_final"].get<double>(), j["train_loss_final"].get<double>());
 }
 
 TEST_F(Sweep, BadConfigIsRejectedNamingTheKey) {

@@ -89,6 +89,13 @@ TEST(Import, SavedProjectCheckpointRoundTrips) {
             0)
       << out;
   EXPECT_NE(out.find("resnet18 48"), std::string::npos) << out;
+  // Every prefix reads the project's format (a backbone bench pretrain made with that objective).
+  for (const char* prefix : {"mocov2", "vicreg", "vip", "r3m", "imagenet"}) {
+    auto c = makeEncoder(std::string(prefix) + "=" + path, testOptions());
+    EXPECT_EQ(c->inputSize(), 48) << prefix;
+    EXPECT_EQ(c->embeddingSize(), 512) << prefix;
+    EXPECT_EQ(maxAbsDifference(a->encode(fixtures().images.view()), c->encode(fixtures().images.view())), 0.0) << prefix;
+  }
   std::filesystem::remove(path);
 }
 

@@ -195,6 +195,67 @@ TEST_F(RendererTest, SameStateGivesIdenticalBytes) {
   EXPECT_FALSE(sameBytes(renderer.rgb(world, camera, options), rgb1));
 }
 
+TEST_F(RendererTest, LightingChangesColorsOnly) {
+  const cv::Mat base = renderer.rgb(world, camera, options);
+  const cv::Mat depth = renderer.depth(world, camera, options);
+  const cv::Mat seg = renderer.segmentation(world, camera, options);
+  RenderOptions dim = options;
+  dim.lighting.key = {0.2f, 0.2f, 0.2f};
+  dim.lighting.fill = {0.1f, 0.1f, 0.1f};
+  dim.lighting.ambient = {0.1f, 0.1f, 0.1f};
+  dim.lighting.background = {0.2f, 0.4f, 0.6f};
+  const cv::Mat dark = renderer.rgb(world, camera, dim);
+  // The floor in the image center gets darker; the background takes the new color.
+  const cv::Vec3b a = base.at<cv::Vec3b>(base.rows * 3 / 4, base.cols / 2), b = dark.at<cv::Vec3b>(dark.rows * 3 / 4, dark.cols / 2);
+  for (int c = 0; c < 3; ++c) EXPECT_LT(b[c] + 20, a[c]) << "channel " << c;
+  EXPECT_EQ(dark.at<cv::Vec3b>(0, 0), cv::Vec3b(51, 102, 153));
+  // A key light from the side changes the shading; depth and segmentation ignore lighting.
+  RenderOptions side = options;
+  side.lighting.key_direction = {-1.0f, 0.2f, 0.1f};
+  EXPECT_FALSE(sameBytes(renderer.rgb(world, camera, side), base));
+  EXPECT_TRUE(sameBytes(renderer.depth(world, camera, dim), depth));
+  EXPECT_TRUE(sameBytes(renderer.segmentation(world, camera, dim), seg));
+  // Back to the defaults: the same bytes as before.
+  EXPECT_TRUE(sameBytes(renderer.rgb(world, camera, options), base));
+}
+
+TEST(Renderer, SurfacePatternsShowInColorOnly) {
+  auto plain = makeScene();
+  auto patterned = makeScene();
+  auto floor = std::make_shared<BodyModel>(*patterned->bodies[kFloor].model);
+  floor->links[0].visuals[0].pattern = Geometry::Pattern::Checker;
+  floor->links[0].visuals[0].pattern_period = 0.2;
+  patterned->bodies[kFloor].model = floor;
+  World w1(plain), w2(patterned);
+  Renderer r1(plain), r2(patterned);
+  const Camera camera = frontCamera();
+  RenderOptions o;
+  const cv::Mat a = r1.rgb(w1, camera, o), b = r2.rgb(w2, camera, o);
+  EXPECT_TRUE(sameBytes(r1.segmentation(w1, camera, o), r2.segmentation(w2, camera, o)));
+  EXPECT_TRUE(sameBytes(r1.depth(w1, camera, o), r2.depth(w2, camera, o)));
+  // Floor pixels: plain ones stay within a few levels of their neighbours, the checker gives two
+  // levels 0.62 apart; pixels of the other bodies are unchanged.
+  const cv::Mat seg = r1.segmentation(w1, camera, o);
+  int floor_pixels = 0, darker = 0, other_changed = 0;
+  for (int r = 0; r < a.rows; ++r)
+    for (int c = 0; c < a.cols; ++c) {
+      const cv::Vec2i id = seg.at<cv::Vec2i>(r, c);
+      const cv::Vec3b pa = a.at<cv::Vec3b>(r, c), pb = b.at<cv::Vec3b>(r, c);
+      if (id[0] == kFloor) {
+        ++floor_pixels;
+        if (pb[1] + 10 < pa[1]) ++darker;
+      } else if (pa != pb) {
+        ++other_changed;
+      }
+    }
+  ASSERT_GT(floor_pixels, 1000);
+  EXPECT_GT(darker, floor_pixels / 5);
+  EXPECT_LT(darker, floor_pixels * 4 / 5);
+  EXPECT_EQ(other_changed, 0);
+  // Patterned images are deterministic too.
+  EXPECT_TRUE(sameBytes(r2.rgb(w2, camera, o), b));
+}
+
 TEST_F(RendererTest, NoRobotHidesRobotLinksOnly) {
   RenderOptions hidden = options;
   hidden.view = View::NoRobot;

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -32,6 +35,30 @@ TEST(SynthClip, SameSeedGivesIdenticalClips) {
   EXPECT_EQ(a.contact, b.contact);
   const Clip c = makeSynthClip(12, 3, small(true));
   EXPECT_NE(a.rgb, c.rgb);
+}
+
+TEST(SynthClip, LightingAndTexturesVaryWithTheSeed) {
+  // The top-left pixel of the first frame is background (sky) or table: over 16 seeds its
+  // brightness spreads widely, and within one clip the table's texture varies across rows.
+  double lo = 1e9, hi = -1e9;
+  int textured = 0;
+  for (uint64_t seed = 0; seed < 16; ++seed) {
+    const Clip c = makeSynthClip(seed, 0, small(false));
+    const double v = c.rgb[0] + c.rgb[1] + c.rgb[2];
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+    // Bottom row of the first frame (table, in front of the object): distinct colors along it.
+    std::set<int> colors;
+    const int w = c.width, row = c.height - 1;
+    for (int x = 0; x < w; ++x) {
+      const uint8_t* p = &c.rgb[(static_cast<size_t>(row) * w + x) * 3];
+      colors.insert(p[0] << 16 | p[1] << 8 | p[2]);
+    }
+    if (colors.size() > 4) ++textured;
+  }
+  EXPECT_GT(hi - lo, 150) << "lighting and background do not vary";
+  EXPECT_GE(textured, 4) << "no table texture in 16 clips";
+  EXPECT_LE(textured, 15) << "plain tables should occur too";
 }
 
 class EveryVerb : public ::testing::TestWithParam<int> {};
