@@ -50,6 +50,12 @@ struct Method {
   std::string encoder, view, ablation;
   bool operator<(const Method& o) const { return std::tie(encoder, view, ablation) < std::tie(o.encoder, o.view, o.ablation); }
   std::string label() const { return ablation == "full" ? encoder : encoder + " +" + ablation; }
+  /// Legend text: `label` with a checkpoint path cut to its file name (prefix=file.pt).
+  std::string shortLabel() const {
+    std::string e = encoder;
+    if (const auto eq = e.find('='); eq != std::string::npos) e = e.substr(0, eq + 1) + fs::path(e.substr(eq + 1)).filename().string();
+    return ablation == "full" ? e : e + " +" + ablation;
+  }
 };
 
 // Strata (one per task, or per task and demos) of success rates over runs.
@@ -211,7 +217,7 @@ void run(const ReportArgs& a) {
         s << "set multiplot layout 1," << panels << "\n";
         for (const auto& g : groups) {
           s << "set title '" << g << " (" << view << ")'\nset xlabel 'demonstrations'\nset ylabel 'IQM success (%)'\n"
-            << "set yrange [0:100]\nset key top left\nset grid\n";
+            << "set yrange [0:100]\nset key below vertical noenhanced\nset grid\n";
           std::vector<std::string> layers;
           int color = 0;
           for (const auto& m : methods) {
@@ -232,7 +238,7 @@ void run(const ReportArgs& a) {
             layers.push_back("'" + file + "' using 1:3:4 with filledcurves fc lt " + std::to_string(color) +
                              " fs transparent solid 0.2 notitle");
             layers.push_back("'" + file + "' using 1:2 with linespoints lt " + std::to_string(color) + " lw 2 title '" +
-                             m.label() + "'");
+                             m.shortLabel() + "'");
           }
           if (layers.empty()) {
             s << "set label 1 'no runs' at graph 0.4, graph 0.5\nplot [0:1] -1 notitle\nunset label 1\n";
@@ -245,10 +251,13 @@ void run(const ReportArgs& a) {
         s << "unset multiplot\n";
       };
       const std::string stem = "success_vs_demos_" + view;
-      gp << "set terminal " << (cairo ? "pngcairo" : "png") << " size " << 420 * panels << ",380\n"
+      size_t lines = 0;
+      for (const auto& m : methods) lines += m.view == view ? 1 : 0;
+      const size_t height = 340 + 18 * lines;  // the legend sits below each panel
+      gp << "set terminal " << (cairo ? "pngcairo" : "png") << " size " << 420 * panels << "," << height << "\n"
          << "set output '" << (out / (stem + ".png")).string() << ".tmp'\n";
       body(gp);
-      gp << "set terminal svg size " << 420 * panels << ",380 dynamic\nset output '" << (out / (stem + ".svg")).string()
+      gp << "set terminal svg size " << 420 * panels << "," << height << " dynamic\nset output '" << (out / (stem + ".svg")).string()
          << ".tmp'\n";
       body(gp);
       gp << "unset output\n";
