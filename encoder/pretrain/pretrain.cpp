@@ -50,8 +50,8 @@ ObjectiveDefaults objectiveDefaults(Objective objective) {
     case Objective::action: return {"adam", 1e-4, 0, 32};
     // MoCo v2: SGD 0.03 for batch 256 with weight decay 1e-4, scaled linearly to batch 64.
     case Objective::mocov2: return {"sgd", 0.03 * 64 / 256, 1e-4, 64};
-    // VICReg published LARS (base lr 0.2, batch 2048); Adam here (docs/pretrain.md).
-    case Objective::vicreg: return {"adam", 3e-4, 1e-6, 64};
+    // VICReg: LARS with base lr 0.2 per 256 samples (published batch 2048), weight decay 1e-6.
+    case Objective::vicreg: return {"lars", 0.2 * 64 / 256, 1e-6, 64};
     case Objective::vip: return {"adam", 1e-4, 0, 32};
     case Objective::r3m: return {"adam", 1e-4, 0, 16};
   }
@@ -405,6 +405,9 @@ class Trainer {
     if (c.optimizer == "sgd") {
       opt_ = std::make_unique<torch::optim::SGD>(
           net_->trainable(), torch::optim::SGDOptions(c.lr).momentum(0.9).weight_decay(c.weight_decay));
+    } else if (c.optimizer == "lars") {
+      // LARS = SGD with momentum 0.9 over gradients that larsGradients() rescales per tensor.
+      opt_ = std::make_unique<torch::optim::SGD>(net_->trainable(), torch::optim::SGDOptions(c.lr).momentum(0.9));
     } else {
       opt_ = std::make_unique<torch::optim::Adam>(net_->trainable(),
                                                   torch::optim::AdamOptions(c.lr).weight_decay(c.weight_decay));
@@ -445,11 +448,27 @@ class Trainer {
     return sum / batches;
   }
 
+  // LARS (You et al. 2017, as VICReg uses it): for weight tensors (more than one dimension),
+  // g <- (g + wd p) * eta ||p|| / ||g + wd p|| with eta 0.001 (1 when either norm is 0); biases and
+  // BatchNorm parameters keep their plain gradient and get no weight decay.
+  void larsGradients() {
+    torch::NoGradGuard no_grad;
+    constexpr double kEta = 0.001;
+    for (auto& p : net_->trainable()) {
+      if (!p.grad().defined() || p.dim() <= 1) continue;
+      torch::Tensor g = p.grad();
+      g.add_(p, c_.weight_decay);
+      const double pn = p.norm().item<double>(), gn = g.norm().item<double>();
+      if (pn > 0 && gn > 0) g.mul_(kEta * pn / gn);
+    }
+  }
+
   // One optimizer step; returns its loss.
   float step() {
     torch::Tensor loss = this->loss();
     opt_->zero_grad();
     loss.backward();
+    if (c_.optimizer == "lars") larsGradients();
     opt_->step();
     if (pending_keys_.defined()) enqueue();
     return loss.item<float>();

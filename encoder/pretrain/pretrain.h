@@ -24,7 +24,7 @@ std::string to_string(Objective objective);
 /// The defaults of one objective: optimizer, learning rate and batch size (docs/pretrain.md lists
 /// which are the published values and which are scaled down for a CPU).
 struct ObjectiveDefaults {
-  std::string optimizer;  ///< "adam" or "sgd" (SGD with momentum 0.9)
+  std::string optimizer;  ///< "adam", "sgd" (SGD with momentum 0.9) or "lars" (LARS over SGD with momentum 0.9)
   double lr = 1e-4;
   double weight_decay = 0;
   int batch = 32;

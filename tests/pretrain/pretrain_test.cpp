@@ -71,7 +71,8 @@ class Pretrain : public ::testing::Test {
     o.steps = 25;
     o.seed = 3;
     o.threads = 1;
-    o.lr = objective == Objective::mocov2 ? 0.05 : 1e-3;
+    // SGD (MoCo v2) and LARS (VICReg) take larger rates than Adam.
+    o.lr = objective == Objective::mocov2 ? 0.05 : objective == Objective::vicreg ? 2.0 : 1e-3;
     o.checkpoint_every = 0;
     o.moco_queue = 64;
     o.vicreg_expander = 256;
