@@ -2,6 +2,7 @@
 // redoes nothing finished and gives the same records as an uninterrupted run; same seeds give
 // the same results (whatever the thread count stepping the envs); regress fires on a real drop and not on noise; report aggregates by hand.
 
+#include "bench/support/stats.h"
 #include "bench/support/sweep.h"
 
 #include <gtest/gtest.h>
@@ -151,6 +152,28 @@ TEST_F(Sweep, VisualPolicyIsDeterministic) {
   ASSERT_EQ(v1.size(), 1u);
   EXPECT_EQ(v1, v3);
   EXPECT_NE(readAll(dir_ / "v2").begin()->first, v1.begin()->first) << "+Temp is its own ablation";
+}
+
+TEST_F(Sweep, OtherEncoderBatchAndThreadsAgreeWithinBinomialNoise) {
+  // Features may differ in their last bits with another batch size or thread count (separate
+  // caches, so the demonstrations' features are recomputed too); success rates must then agree
+  // within the regression check's binomial bound, both ways.
+  const std::string a = "run --tasks metaworld/drawer-close --encoder resnet18:random --demos 3 --seeds 1 "
+                        "--set train_steps=300 --set eval_episodes=12 --set eval_envs=4 --set image_size=32 "
+                        "--set encoder_input_size=32 ";
+  ASSERT_EQ(bench(a + "--cache '" + (dir_ / "c1").string() + "' --out '" + (dir_ / "b1").string() + "'").status, 0);
+  ASSERT_EQ(bench(a + "--set encoder_batch=3 --set encoder_threads=1 --cache '" + (dir_ / "c2").string() + "' --out '" +
+                  (dir_ / "b2").string() + "'")
+                .status,
+            0);
+  const auto r1 = readAll(dir_ / "b1"), r2 = readAll(dir_ / "b2");
+  ASSERT_EQ(r1.size(), 1u);
+  ASSERT_EQ(r2.size(), 1u);
+  const nlohmann::json j1 = nlohmann::json::parse(r1.begin()->second), j2 = nlohmann::json::parse(r2.begin()->second);
+  const int k1 = j1["successes"], k2 = j2["successes"], n = j1["episodes"];
+  ASSERT_EQ(n, 12);
+  const double diff = std::abs(k1 - k2) / static_cast<double>(n);
+  EXPECT_LE(diff, mb::bench::binomialDropBound(k1, n, k2, n, 2.0)) << k1 << " vs " << k2 << " of " << n;
 }
 
 TEST_F(Sweep, EvalEveryKeepsTheBestEvaluation) {
