@@ -210,6 +210,9 @@ struct Renderer::Impl {
   std::vector<Eigen::Matrix4d> poses;      ///< per frame: link frame in the world frame
   std::vector<uint32_t> rgba_scratch;      ///< segmentation readback
   std::array<GLuint, 4> textures{};        ///< per Geometry::Pattern (Plain: unused)
+  bool textured = false;                   ///< texturing enabled now (setStaticState leaves it off; each draw ends with it off)
+  bool light_colors_set = false;           ///< the light colors below are the context's
+  std::array<float, 3> light_ambient{}, light_key{}, light_fill{};
 
   /// Makes the context current in the calling thread with a width x height buffer.
   void bind(int w, int h) {
@@ -310,7 +313,7 @@ struct Renderer::Impl {
 
   /// Turns the pattern of `item` on (texture coordinates from its element-frame position, so
   /// every face shows it: s follows x and z, t follows y and z) or off.
-  void setPattern(const Item& item, bool& textured) {
+  void setPattern(const Item& item) {
     const bool want = item.pattern != Geometry::Pattern::Plain;
     if (want) {
       const float k = 1.0f / item.period;
@@ -418,9 +421,15 @@ struct Renderer::Impl {
       const Lighting& l = options.lighting;
       auto rgba = [](const std::array<float, 3>& c) { return std::array<float, 4>{c[0], c[1], c[2], 1.0f}; };
       auto dir = [](const std::array<float, 3>& d) { return std::array<float, 4>{d[0], d[1], d[2], 0.0f}; };
-      glLightModelfv(GL_LIGHT_MODEL_AMBIENT, rgba(l.ambient).data());
-      glLightfv(GL_LIGHT0, GL_DIFFUSE, rgba(l.key).data());
-      glLightfv(GL_LIGHT1, GL_DIFFUSE, rgba(l.fill).data());
+      if (!light_colors_set || l.ambient != light_ambient || l.key != light_key || l.fill != light_fill) {
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, rgba(l.ambient).data());
+        glLightfv(GL_LIGHT0, GL_DIFFUSE, rgba(l.key).data());
+        glLightfv(GL_LIGHT1, GL_DIFFUSE, rgba(l.fill).data());
+        light_colors_set = true;
+        light_ambient = l.ambient;
+        light_key = l.key;
+        light_fill = l.fill;
+      }
       glLightfv(GL_LIGHT0, GL_POSITION, dir(l.key_direction).data());
       glLightfv(GL_LIGHT1, GL_POSITION, dir(l.fill_direction).data());
     }
@@ -428,10 +437,9 @@ struct Renderer::Impl {
     for (size_t s = 0; s < slots.size(); ++s)
       poses[s] = view * world.linkPose(slots[s].first, slots[s].second).matrix();
     const bool hide_robot = options.view == View::NoRobot;
-    bool culling = false, textured = true;
+    bool culling = false;
     glDisable(GL_CULL_FACE);
     const Item plain;
-    setPattern(plain, textured);  // off
     for (const Item& item : items) {
       if (hide_robot && item.robot) continue;
       if (item.cull != culling) {
@@ -444,14 +452,14 @@ struct Renderer::Impl {
       const Eigen::Matrix4d model_view = poses[item.slot] * item.origin;
       glLoadMatrixd(model_view.data());
       if (pass == Pass::Color) {
-        setPattern(item, textured);
+        setPattern(item);
         glColor4f(item.rgba[0], item.rgba[1], item.rgba[2], item.rgba[3]);
       }
       else if (pass == Pass::Segmentation)
         glColor4ub(item.id[0], item.id[1], item.id[2], item.id[3]);
       glCallList(item.list);
     }
-    setPattern(plain, textured);
+    setPattern(plain);
   }
 
   void checkError(const char* what) {
