@@ -49,13 +49,14 @@ std::string html(std::string s) {
 struct Method {
   std::string encoder, view, ablation;
   bool operator<(const Method& o) const { return std::tie(encoder, view, ablation) < std::tie(o.encoder, o.view, o.ablation); }
-  std::string label() const { return ablation == "full" ? encoder : encoder + " +" + ablation; }
+  std::string label() const { return withAblation(encoder); }
   /// Legend text: `label` with a checkpoint path cut to its file name (prefix=file.pt).
   std::string shortLabel() const {
-    std::string e = encoder;
-    if (const auto eq = e.find('='); eq != std::string::npos) e = e.substr(0, eq + 1) + fs::path(e.substr(eq + 1)).filename().string();
-    return ablation == "full" ? e : e + " +" + ablation;
+    const auto eq = encoder.find('=');
+    if (eq == std::string::npos) return label();
+    return withAblation(encoder.substr(0, eq + 1) + fs::path(encoder.substr(eq + 1)).filename().string());
   }
+  std::string withAblation(const std::string& name) const { return ablation == "full" ? name : name + " +" + ablation; }
 };
 
 // Strata (one per task, or per task and demos) of success rates over runs.

@@ -462,6 +462,16 @@ struct Renderer::Impl {
     setPattern(plain);
   }
 
+  /// Binds a w x h buffer, draws `pass` and reads the whole buffer into `dst` (glReadPixels
+  /// `format` / `type`); `what` names the call in an OpenGL error.
+  void drawAndRead(const World& world, const Camera& camera, const RenderOptions& options, Pass pass, GLenum format,
+                   GLenum type, void* dst, const char* what) {
+    Binding binding(*this, options.width, options.height);
+    draw(world, camera, options, pass);
+    glReadPixels(0, 0, options.width, options.height, format, type, dst);
+    checkError(what);
+  }
+
   void checkError(const char* what) {
     const GLenum e = glGetError();
     if (e != GL_NO_ERROR)
@@ -507,12 +517,7 @@ cv::Mat Renderer::rgb(const World& world, const Camera& camera, const RenderOpti
   checkSize(options);
   const int w = options.width, h = options.height;
   cv::Mat image(h, w, CV_8UC3);
-  {
-    Impl::Binding binding(*impl_, w, h);
-    impl_->draw(world, camera, options, Impl::Pass::Color);
-    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, image.data);
-    impl_->checkError("rgb");
-  }
+  impl_->drawAndRead(world, camera, options, Impl::Pass::Color, GL_RGB, GL_UNSIGNED_BYTE, image.data, "rgb");
   if (options.marker && !markers.empty()) {
     const int radius = std::max(1, static_cast<int>(std::lround(options.marker_radius_224 * h / 224.0)));
     const double limit = 4.0 * (std::max(w, h) + radius);  // far outside: nothing to draw
@@ -530,12 +535,7 @@ cv::Mat Renderer::depth(const World& world, const Camera& camera, const RenderOp
   checkSize(options);
   const int w = options.width, h = options.height;
   cv::Mat image(h, w, CV_32FC1);
-  {
-    Impl::Binding binding(*impl_, w, h);
-    impl_->draw(world, camera, options, Impl::Pass::Depth);
-    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, image.data);
-    impl_->checkError("depth");
-  }
+  impl_->drawAndRead(world, camera, options, Impl::Pass::Depth, GL_DEPTH_COMPONENT, GL_FLOAT, image.data, "depth");
   // Window depth d in [0, 1] -> NDC z = 2 d - 1 -> distance along the view axis.
   const double n = camera.near, f = camera.far;
   const double a = 2.0 * f * n, b = f + n, c = f - n;
@@ -552,12 +552,7 @@ cv::Mat Renderer::segmentation(const World& world, const Camera& camera, const R
   const int w = options.width, h = options.height;
   std::vector<uint32_t>& raw = impl_->rgba_scratch;
   raw.resize(static_cast<size_t>(w) * h);
-  {
-    Impl::Binding binding(*impl_, w, h);
-    impl_->draw(world, camera, options, Impl::Pass::Segmentation);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-    impl_->checkError("segmentation");
-  }
+  impl_->drawAndRead(world, camera, options, Impl::Pass::Segmentation, GL_RGBA, GL_UNSIGNED_BYTE, raw.data(), "segmentation");
   cv::Mat image(h, w, CV_32SC2);
   int32_t* out = image.ptr<int32_t>();
   const uint8_t* in = reinterpret_cast<const uint8_t*>(raw.data());
