@@ -7,6 +7,7 @@
 #include "bench/support/progress.h"
 #include "envs/tasks/registry.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -41,12 +42,14 @@ void run(const DemoArgs& args) {
   parallel.render_enabled = true;
 
   std::vector<uint64_t> dropped;
+  std::vector<int> lengths;  // policy steps of the successful episodes
   {
     Progress progress("demos " + info.id, args.episodes);
     runExpertEpisodes(args.task, seeds, parallel, [&](size_t, EpisodeResult&& result) {
-      if (result.success)
+      if (result.success) {
+        lengths.push_back(result.policy_steps);
         writer.add(result.record);
-      else
+      } else
         dropped.push_back(result.record.seed);
       progress.advance();
     });
@@ -63,6 +66,15 @@ void run(const DemoArgs& args) {
     std::cout << ")";
   }
   std::cout << "\n";
+  if (!lengths.empty()) {
+    // The spec's slack rule: a clonable expert's median episode uses at most 70 % of the horizon.
+    std::sort(lengths.begin(), lengths.end());
+    const int max_steps = makeTask(args.task)->maxPolicySteps();
+    const int median = lengths[lengths.size() / 2];
+    std::snprintf(rate, sizeof rate, "%.0f", 100.0 * median / max_steps);
+    std::cout << info.id << ": successful episodes take " << lengths.front() << "-" << lengths.back()
+              << " policy steps, median " << median << " of " << max_steps << " (" << rate << " %)\n";
+  }
   if (kept == 0)
     throw std::runtime_error("no successful episode of '" + info.id + "' among seeds " + std::to_string(args.seed) + ".." +
                              std::to_string(args.seed + args.episodes - 1) + "; '" + args.out + "' not written");

@@ -186,6 +186,8 @@ void BcPolicy::save(const std::string& path) const {
   impl_->net->save(weights);
   archive.write("net", weights);
   const std::string tmp = path + ".tmp";
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
   try {
     archive.save_to(tmp);
   } catch (const std::exception& e) {

@@ -70,7 +70,7 @@ class BcPolicy {
   /// Actions for `rows` input rows (rows x input_dim, row-major), each in [-1, 1]: rows x action_dim.
   std::vector<float> act(const float* inputs, int64_t rows) const;
 
-  /// Writes the weights and the config to `path` (via `path`.tmp and rename).
+  /// Writes the weights and the config to `path` (via `path`.tmp and rename), creating its folder.
   void save(const std::string& path) const;
   /// Reads a policy written by save(); throws std::runtime_error naming the file if it is missing,
   /// truncated or not a policy file.

@@ -1,9 +1,15 @@
 #pragma once
-// Building blocks of the scripted experts. Experts are stateless: each step they pick their
-// phase from privileged state, so they need no memory of their own and restore with the World.
+// Building blocks of the scripted experts, shared by every task. Experts are stateless: each step
+// they pick their phase from what the policy is given (proprioception and object state), so they
+// need no memory of their own, restore with the World, and can be cloned (docs/validity.md):
+//  - moves are proportional to an error and saturate, keeping their direction (large actions);
+//  - phase changes blend continuously where they can (funnel), and the gripper closes once, at a
+//    margin, and stays closed while it holds something.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 
 namespace mb {
 
@@ -12,9 +18,60 @@ inline Eigen::Vector3d moveToward(const Eigen::Vector3d& hand, const Eigen::Vect
   return (gain * (waypoint - hand)).cwiseMax(-1.0).cwiseMin(1.0);
 }
 
+/// `gain * error`, scaled down as a whole (direction kept) so that no entry exceeds `limit` in
+/// magnitude. Unlike a per-component clip, the move points at the goal however far it is.
+template <typename Vector>
+Vector saturate(const Vector& error, double gain, double limit = 1.0) {
+  Vector v = gain * error;
+  const double m = v.cwiseAbs().maxCoeff();
+  if (m > limit) v *= limit / m;
+  return v;
+}
+
+/// Hermite smoothstep: 0 for x <= edge0, 1 for x >= edge1, 3t^2 - 2t^3 between.
+inline double smoothstep(double edge0, double edge1, double x) {
+  const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
+  return t * t * (3 - 2 * t);
+}
+
+/// Height (m) to keep above a grasp point while `lateral` (m, the horizontal distance to it)
+/// shrinks: `hover` far away (lateral >= `funnel`), falling smoothly to 0 once lateral <= `aligned`.
+/// Descending and aligning thus blend into one continuous move instead of two phases.
+inline double funnelHeight(double lateral, double hover, double aligned, double funnel) {
+  return hover * smoothstep(aligned, funnel, lateral);
+}
+
 /// Whether `hand` is within `xy` (m) of `point` horizontally.
 inline bool aboveWithin(const Eigen::Vector3d& hand, const Eigen::Vector3d& point, double xy) {
   return (hand.head<2>() - point.head<2>()).norm() <= xy;
+}
+
+/// Whether the gripper holds an object of width `width` (m): the opening (m) has closed onto it
+/// (below width + `slack`) while the grasp point is within `reach` (m). Used, with the closing
+/// rule "close when within the grasp margin", so that the gripper closes once and never reopens.
+inline bool holding(double opening, double width, double slack, double distance_to_grasp, double reach) {
+  return opening < width + slack && distance_to_grasp < reach;
+}
+
+/// sin and cos of n times an angle: continuous features of an n-fold symmetric orientation (a
+/// cube's yaw about its vertical axis, n = 4), unlike the angle folded into one period.
+inline Eigen::Vector2d symmetricAngleFeatures(double angle, int n) {
+  return {std::sin(n * angle), std::cos(n * angle)};
+}
+
+/// The pose at most `max_step` (m) and `max_turn` (rad) from `from` on the straight way to `to`
+/// (same frame): translation and rotation (about one fixed axis) advance by the same fraction, the
+/// largest both limits allow. Waypoints for experts that steer joints through inverse kinematics:
+/// the tcp then moves along a line and turns steadily instead of following a joint-space arc.
+inline Eigen::Isometry3d poseStepToward(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, double max_step,
+                                        double max_turn) {
+  const Eigen::AngleAxisd turn(to.linear() * from.linear().transpose());
+  const double distance = (to.translation() - from.translation()).norm();
+  const double f = std::min({1.0, max_step / std::max(distance, 1e-12), max_turn / std::max(turn.angle(), 1e-12)});
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.translation() = from.translation() + f * (to.translation() - from.translation());
+  p.linear() = Eigen::AngleAxisd(f * turn.angle(), turn.axis()).toRotationMatrix() * from.linear();
+  return p;
 }
 
 /// Gripper efforts of the 4-D and 7-D action spaces.

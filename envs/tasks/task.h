@@ -37,8 +37,13 @@ struct TaskInfo {
 /// What the policy sees after reset or a step.
 struct Observation {
   std::map<std::string, cv::Mat> images;  ///< per camera: RGB (CV_8UC3) in the task's view; empty if rendering is off
-  Eigen::VectorXd proprio;                ///< robot state: end-effector position (m, world), gripper opening (m), joint positions (rad)
-  Eigen::VectorXd object_state;           ///< privileged task state (positions in m, world frame; joint values)
+  /// Robot state, per suite (each suite's proprio() says its layout): end-effector position (m,
+  /// world) and, where the task turns the hand, its orientation as continuous features; gripper
+  /// opening (m); joint positions (rad).
+  Eigen::VectorXd proprio;
+  /// Privileged task state (positions in m, world frame; joint values; symmetric orientations as
+  /// sin/cos features), what the privileged-state upper bound sees beside proprio.
+  Eigen::VectorXd object_state;
 };
 
 struct StepResult {

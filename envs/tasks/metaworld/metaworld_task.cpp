@@ -17,10 +17,13 @@ Eigen::Matrix3d MetaWorldTask::downward() {
 }
 
 Camera metaWorldCorner(const std::string& name) {
+  // Meta-World's xyz_base.xml: corner at (-1.1, -0.4, 0.6), xyaxes (-1, 1, 0; -0.2, -0.2, -1), which
+  // looks along (0.680, 0.680, -0.272); fovy unset, so MuJoCo's 45 degrees. Meta-World's image up
+  // is world-down (its frames come out upside down); this one is drawn upright (docs/validity.md).
   Camera c;
   c.name = name;
-  c.eye = Eigen::Vector3d(-1.05, -0.15, 0.85);
-  c.target = Eigen::Vector3d(0.0, 0.72, 0.0);
+  c.eye = Eigen::Vector3d(-1.1, -0.4, 0.6);
+  c.target = c.eye + 1.5 * Eigen::Vector3d(0.680, 0.680, -0.272);  // (-0.08, 0.62, 0.19): above the table centre
   c.fovy_deg = 45;
   return c;
 }
@@ -34,6 +37,7 @@ MetaWorldTask::MetaWorldTask(const std::string& id, int horizon) {
   info_.action_dim = 4;
   info_.success_steps = 10;
   info_.env_step_seconds = 0.0125;
+  info_.revision = 2;  // 2: corner camera at Meta-World's pose
   building_ = std::make_shared<Scene>();
   building_->timestep = 0.0025;
   addAssetBody(*building_, "table", "objects/table_metaworld.urdf", poseXYZYaw(0, 0.6, 0), true, 1.0);

@@ -24,50 +24,43 @@ void PandaLiftTask::resetTask(std::mt19937_64& rng) {
 
 bool PandaLiftTask::successPredicate() const { return cube().translation().z() - kHalf > kTableTop + 0.04; }
 
+double PandaLiftTask::yawOf(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
+
+double PandaLiftTask::graspYawError() const {
+  return std::remainder(yawOf(cube().linear()) - yawOf(tcp().linear()), M_PI / 2);
+}
+
 Eigen::VectorXd PandaLiftTask::objectState() const {
   const Eigen::Isometry3d c = cube();
-  Eigen::VectorXd s(7);
+  const double yaw = yawOf(c.linear());
+  Eigen::VectorXd s(10);
   s.head<3>() = c.translation();
-  s.tail<4>() = Eigen::Quaterniond(c.linear()).coeffs();
+  s.segment<2>(3) = symmetricAngleFeatures(yaw, 4);
+  s.segment<3>(5) = c.translation() - tcp().translation();
+  s.segment<2>(8) = symmetricAngleFeatures(yaw - yawOf(tcp().linear()), 4);
   return s;
 }
 
 Eigen::VectorXd PandaLiftTask::expertAction() {
-  const Eigen::Isometry3d c = cube();
   const Eigen::Isometry3d t = tcp();
-  // Gripper pointing down, fingers across the cube faces: the cube's yaw folded into [-pi/4, pi/4].
-  const Eigen::Vector3d cx = c.linear().col(0);
-  double yaw = std::atan2(cx.y(), cx.x());
-  yaw = std::remainder(yaw, M_PI / 2);
-  Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
-  goal.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())).toRotationMatrix();
-  const Eigen::Vector3d cp = c.translation();
   const Eigen::Vector3d tp = t.translation();
-  const double xy = (tp.head<2>() - cp.head<2>()).norm();
-  const double dz = tp.z() - cp.z();
+  const Eigen::Vector3d cp = cube().translation();
   const double opening = robot_->gripperOpening(*world_);
-  if (opening < 2 * kHalf + 0.006 && xy < 0.03 && std::abs(dz) < 0.04) {
-    goal.linear() = t.linear();  // holding it: keep the grip's orientation
-    goal.translation() = Eigen::Vector3d(cp.x(), cp.y(), kTableTop + 0.2);
-    if (opening > 2 * kHalf + 0.0015) goal.translation() = tp;  // still squeezing: wait
-    return expertMove(goal, 0.4, kGripClose, 0.6);                // lift
-  }
-  if (xy < 0.008 && std::abs(dz) < 0.012) {
-    goal.translation() = cp;  // around it: close
-    return expertMove(goal, 0.4, kGripClose);
-  }
-  const Eigen::AngleAxisd rot_err(goal.linear() * t.linear().transpose());
-  if (xy < 0.008 && rot_err.angle() < 0.1) {
-    goal.translation() = cp;  // aligned above it: descend, slowly
-    return expertMove(goal, 0.4, kGripOpen, 0.4);
-  }
-  if (dz < 0.04 && xy > 0.012) {
-    goal.translation() = Eigen::Vector3d(tp.x(), tp.y(), cp.z() + 0.08);  // low but off: rise first
-    return expertMove(goal, 0.4, kGripOpen);
-  }
-  goal.translation() = Eigen::Vector3d(cp.x(), cp.y(), std::max(tp.z(), cp.z() + 0.06));  // above it
-  return expertMove(goal, 0.4, kGripOpen);
+  // Orientation: the approach axis back to straight down, and the fingers turned onto the nearest
+  // pair of cube faces at a rate sin(4 d) / 4 of the yaw difference d: equal to d near alignment,
+  // smooth everywhere (the cube's four-fold symmetry used continuously).
+  const Eigen::Vector3d tilt = t.linear().col(2).cross(Eigen::Vector3d(0, 0, -1));
+  const double d = graspYawError();
+  const double lateral = (tp.head<2>() - cp.head<2>()).norm();
+  // Closed on the cube: lift it, turning no more (the cube turns with the fingers).
+  if (holding(opening, 2 * kHalf, 0.007, (tp - cp).norm(), 0.03))
+    return expertMove({tp.x(), tp.y(), kTableTop + 0.2}, tilt, 0.5, kGripClose, 0.6);
+  // Around it: close, once, at a margin of 1 cm.
+  if (lateral < 0.01 && std::abs(tp.z() - cp.z()) < 0.01) return expertMove(cp, tilt, 0.5, kGripClose);
+  const Eigen::Vector3d rotation = tilt + Eigen::Vector3d::UnitZ() * (std::sin(4 * d) / 4);
+  // Over the cube and down onto it in one move: the hover height falls as the fingers line up.
+  const double misalignment = std::max(smoothstep(0.006, 0.03, lateral), smoothstep(0.05, 0.2, std::abs(d)));
+  return expertMove({cp.x(), cp.y(), cp.z() + 0.08 * misalignment}, rotation, 0.5, kGripOpen, 0.5);
 }
 
 }  // namespace mb

@@ -1,15 +1,19 @@
 #include "envs/tasks/robosuite/robosuite_task.h"
 
 #include "envs/physics/asset_path.h"
+#include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
 
 namespace mb {
 
 Camera roboSuiteAgentView() {
+  // robosuite's table arena: pos (0.5, 0, 1.35), quat wxyz (0.653, 0.271, 0.271, 0.653), which
+  // looks along (-0.708, 0, -0.706) (44.9 degrees down, no roll) at the table centre; fovy unset,
+  // so MuJoCo's 45 degrees (docs/validity.md, "Cameras").
   Camera c;
   c.name = "agentview";
-  c.eye = Eigen::Vector3d(0.5, 0.0, 1.35);  // robosuite's agentview position
-  c.target = Eigen::Vector3d(-0.25, 0.0, 0.93);
+  c.eye = Eigen::Vector3d(0.5, 0.0, 1.35);
+  c.target = c.eye + 0.78 * Eigen::Vector3d(-0.708, 0.0, -0.706);  // (-0.052, 0, 0.799): the table top
   c.fovy_deg = 45;
   return c;
 }
@@ -23,6 +27,7 @@ RoboSuiteTask::RoboSuiteTask(const std::string& id, int horizon) {
   info_.action_dim = 7;
   info_.success_steps = 5;
   info_.env_step_seconds = 0.05;
+  info_.revision = 2;  // 2: agentview at robosuite's pose, continuous proprio and object state, clonable expert
   building_ = std::make_shared<Scene>();
   building_->timestep = 0.0025;
   addAssetBody(*building_, "table", "objects/table_robosuite.urdf", poseXYZYaw(0, 0, kTableTop), true, 1.0);
@@ -47,23 +52,24 @@ void RoboSuiteTask::applyAction(const Eigen::VectorXd& a) { controller_->apply(*
 
 Eigen::VectorXd RoboSuiteTask::proprio() const {
   const Eigen::Isometry3d t = tcp();
-  Eigen::VectorXd p(15);
+  // The orientation as the rotation matrix's first two columns: continuous, unlike a quaternion,
+  // whose sign flips when the gripper points down (w near 0).
+  Eigen::VectorXd p(17);
   p.head<3>() = t.translation();
-  p.segment<4>(3) = Eigen::Quaterniond(t.linear()).coeffs();
-  p[7] = robot_->gripperOpening(*world_);
+  p.segment<3>(3) = t.linear().col(0);
+  p.segment<3>(6) = t.linear().col(1);
+  p[9] = robot_->gripperOpening(*world_);
   p.tail<7>() = robot_->armPositions(*world_);
   return p;
 }
 
 std::vector<Eigen::Vector3d> RoboSuiteTask::markerPoints() const { return {tcp().translation()}; }
 
-Eigen::VectorXd RoboSuiteTask::expertMove(const Eigen::Isometry3d& goal, double gain, double grip,
-                                          double max_speed) const {
-  const Eigen::Isometry3d t = tcp();
+Eigen::VectorXd RoboSuiteTask::expertMove(const Eigen::Vector3d& position, const Eigen::Vector3d& rotation,
+                                          double gain, double grip, double max_speed) const {
   Eigen::VectorXd a(7);
-  a.head<3>() = (gain * (goal.translation() - t.translation()) / 0.05).cwiseMax(-max_speed).cwiseMin(max_speed);
-  const Eigen::AngleAxisd err(goal.linear() * t.linear().transpose());
-  a.segment<3>(3) = (gain * err.angle() * err.axis() / 0.5).cwiseMax(-1.0).cwiseMin(1.0);
+  a.head<3>() = saturate<Eigen::Vector3d>((position - tcp().translation()) / 0.05, gain, max_speed);
+  a.segment<3>(3) = saturate<Eigen::Vector3d>(rotation / 0.5, gain);
   a[6] = grip;
   return a;
 }

@@ -18,13 +18,17 @@ class RoboSuiteTask : public Task {
 
   void applyAction(const Eigen::VectorXd& action) override;
   int substepsPerEnvStep() const override { return 20; }  // 20 x 2.5 ms = 50 ms (20 Hz control)
+  /// tcp position (m, world), the tcp rotation's x and y axes (world), gripper opening (m), arm
+  /// joint positions (rad): 17 entries.
   Eigen::VectorXd proprio() const override;
   std::vector<Eigen::Vector3d> markerPoints() const override;
   void resetRobot();
   Eigen::Isometry3d tcp() const { return robot_->tcpPose(*world_); }
-  /// Expert action towards tcp pose `goal` (world frame) with proportional gain `gain`, gripper
-  /// `grip`, translation entries limited to `max_speed` (fraction of the largest step).
-  Eigen::VectorXd expertMove(const Eigen::Isometry3d& goal, double gain, double grip, double max_speed = 1.0) const;
+  /// Expert action: tcp towards `position` (m, world frame) and turned by `rotation` (axis-angle,
+  /// rad, world frame), each proportional with gain `gain` and saturated with its direction kept
+  /// (translation at `max_speed`, a fraction of the largest step), gripper effort `grip`.
+  Eigen::VectorXd expertMove(const Eigen::Vector3d& position, const Eigen::Vector3d& rotation, double gain,
+                             double grip, double max_speed = 1.0) const;
 
   static constexpr double kTableTop = 0.8;  ///< m, world z of the table surface
   std::shared_ptr<Scene> building_;
