@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <map>
 #include <mutex>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -30,6 +32,25 @@ Matrix stackRows(const std::vector<Eigen::VectorXd>& rows, const char* what, uin
   return m;
 }
 
+// Gaussian noise from std::mt19937_64's raw output through Box-Muller, so that the values are the
+// same on every platform (std::normal_distribution is implementation-defined).
+class ActionNoise {
+ public:
+  ActionNoise(double stddev, uint64_t episode_seed) : stddev_(stddev), rng_(episode_seed * 0x9E3779B97F4A7C15ULL + 1) {}
+  Eigen::VectorXd apply(const Eigen::VectorXd& action) {
+    if (stddev_ <= 0) return action;
+    Eigen::VectorXd a = action;
+    for (Eigen::Index i = 0; i < a.size(); ++i) a[i] += stddev_ * normal();
+    return a;
+  }
+
+ private:
+  double uniform() { return (static_cast<double>(rng_() >> 11) + 0.5) * (1.0 / 9007199254740992.0); }  // (0, 1)
+  double normal() { return std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * M_PI * uniform()); }
+  double stddev_;
+  std::mt19937_64 rng_;
+};
+
 }  // namespace
 
 EpisodeResult runExpertEpisode(Task& task, uint64_t seed, const RecordOptions& options) {
@@ -40,6 +61,7 @@ EpisodeResult runExpertEpisode(Task& task, uint64_t seed, const RecordOptions& o
   std::vector<float> rewards;
 
   Observation obs = task.reset(seed);
+  ActionNoise noise(options.action_noise, seed);
   const int max_steps = task.maxPolicySteps();
   // The task truncates at its horizon; this only guards against a task that never does.
   const int hard_limit = 2 * max_steps + 10;
@@ -54,7 +76,7 @@ EpisodeResult runExpertEpisode(Task& task, uint64_t seed, const RecordOptions& o
     }
     Eigen::VectorXd action = task.expertAction();
     actions.push_back(action);
-    StepResult step = task.step(action);
+    StepResult step = task.step(noise.apply(action));
     rewards.push_back(static_cast<float>(step.reward));
     ++result.policy_steps;
     result.terminated = step.terminated;

@@ -21,6 +21,11 @@ struct EpisodeResult {
 struct RecordOptions {
   bool images = true;  ///< keep the observation images (only there if the task renders)
   bool states = true;  ///< keep SimState::flatten() before each step
+  /// DART-style noise injection: the executed action is the expert's plus zero-mean Gaussian noise
+  /// of this standard deviation per entry (in action units, [-1, 1] per entry; clipped by the
+  /// task), drawn from a generator seeded by the episode seed. The recorded action stays the
+  /// expert's, so demonstrations show how the expert recovers from small deviations. 0: none.
+  double action_noise = 0;
 };
 
 /// Runs one expert episode: reset(seed), then expertAction()/step() until terminated or

@@ -155,6 +155,11 @@ const std::map<std::string, Setter>& setters() {
       {"demo_seed", {"an integer >= 0", [](RunConfig& c, const YAML::Node& n) {
                        c.demo_seed = static_cast<uint64_t>(asInt(n, 0, int64_t(1) << 62));
                      }}},
+      {"demo_noise", {"a number 0..1", [](RunConfig& c, const YAML::Node& n) {
+                        if (!n.IsScalar()) bad("not a scalar");
+                        c.demo_noise = n.as<double>();
+                        if (!(c.demo_noise >= 0 && c.demo_noise <= 1)) bad("not between 0 and 1");
+                      }}},
       {"eval_seed", {"an integer >= 0", [](RunConfig& c, const YAML::Node& n) {
                        c.eval_seed = static_cast<uint64_t>(asInt(n, 0, int64_t(1) << 62));
                      }}},
@@ -210,7 +215,7 @@ const std::vector<std::string>& runConfigKeys() {
   static const std::vector<std::string> keys = {
       "tasks", "encoders", "demos", "seeds", "cache", "view", "mark", "temp", "ablation", "image_size",
       "encoder_input_size", "precision", "encoder_batch", "head", "proprio", "train_steps", "max_demos", "lr",
-      "batch", "eval_episodes", "eval_every", "eval_envs", "demo_seed", "eval_seed", "threads", "encoder_threads", "sim_threads", "save_policies"};
+      "batch", "eval_episodes", "eval_every", "eval_envs", "demo_seed", "demo_noise", "eval_seed", "threads", "encoder_threads", "sim_threads", "save_policies"};
   return keys;
 }
 
@@ -262,6 +267,11 @@ void emitBody(YAML::Emitter& e, const RunConfig& c, bool axes) {
   if (c.eval_every > 0) e << YAML::Key << "eval_every" << YAML::Value << c.eval_every;
   e << YAML::Key << "eval_envs" << YAML::Value << c.eval_envs;
   e << YAML::Key << "demo_seed" << YAML::Value << c.demo_seed;
+  if (c.demo_noise > 0) {
+    char noise[32];
+    std::snprintf(noise, sizeof noise, "%.17g", c.demo_noise);
+    e << YAML::Key << "demo_noise" << YAML::Value << noise;
+  }
   e << YAML::Key << "eval_seed" << YAML::Value << c.eval_seed;
   e << YAML::Key << "threads" << YAML::Value << c.threads;
   e << YAML::Key << "encoder_threads" << YAML::Value << c.encoder_threads;

@@ -39,6 +39,9 @@ struct RunConfig {
   /// training steps and the run's success rate is the best of these (R3M's protocol).
   int64_t eval_every = 0;
   uint64_t demo_seed = 0;                             ///< seed of the first demonstration episode
+  /// DART-style noise on the actions executed while recording demonstrations (standard deviation
+  /// per action entry; the recorded action is the expert's): 0 = none (docs/validity.md).
+  double demo_noise = 0;
   uint64_t eval_seed = 1000000;                       ///< run r evaluates on eval_seed + r * 100000 + i
   int threads = 1;                                    ///< libtorch threads of the policy (1 is fastest for these small MLPs)
   int encoder_threads = 2;                            ///< encoder threads

@@ -114,11 +114,18 @@ struct DemoLite {
 
 std::vector<float> toVec(const RowMatrixf& m) { return std::vector<float>(m.data(), m.data() + m.size()); }
 
+std::string format(const char* fmt, double a, double b = 0, double c = 0) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
 // Makes (or finds) the cached file with `count` successful expert demos of the task.
 std::string ensureDemos(const RunConfig& c, const std::string& cache, const TaskInfo& info, const RenderOptions& render,
                         int count) {
   const std::string name = fileStem(info.id) + "_" + c.view + (c.mark ? "_mark" : "") + "_" +
-                           std::to_string(c.image_size) + "_s" + std::to_string(c.demo_seed) + "_n" +
+                           std::to_string(c.image_size) + "_s" + std::to_string(c.demo_seed) +
+                           (c.demo_noise > 0 ? "_noise" + format("%g", c.demo_noise) : std::string()) + "_n" +
                            std::to_string(count) + "_r" + std::to_string(info.revision) + ".hdf5";
   const std::string path = (fs::path(cache) / "demos" / name).string();
   if (fs::exists(path)) {
@@ -131,6 +138,7 @@ std::string ensureDemos(const RunConfig& c, const std::string& cache, const Task
   ParallelOptions parallel;
   parallel.threads = c.sim_threads;
   parallel.render = render;
+  parallel.record.action_noise = c.demo_noise;
   uint64_t next = c.demo_seed;
   const uint64_t limit = c.demo_seed + 3 * static_cast<uint64_t>(count) + 10;
   while (writer.episodes() < count) {
@@ -147,12 +155,6 @@ std::string ensureDemos(const RunConfig& c, const std::string& cache, const Task
   }
   writer.commit();
   return path;
-}
-
-std::string format(const char* fmt, double a, double b = 0, double c = 0) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
 }
 
 }  // namespace

@@ -54,12 +54,11 @@ Eigen::VectorXd RoboSuiteTask::proprio() const {
   const Eigen::Isometry3d t = tcp();
   // The orientation as the rotation matrix's first two columns: continuous, unlike a quaternion,
   // whose sign flips when the gripper points down (w near 0).
-  Eigen::VectorXd p(17);
+  Eigen::VectorXd p(10);
   p.head<3>() = t.translation();
   p.segment<3>(3) = t.linear().col(0);
   p.segment<3>(6) = t.linear().col(1);
   p[9] = robot_->gripperOpening(*world_);
-  p.tail<7>() = robot_->armPositions(*world_);
   return p;
 }
 
