@@ -1,5 +1,5 @@
 # A couple of minutes: the privileged-state policy and ResNet-18 (random) at 48 px on the three
-# first tasks, 5 demos, 2 seeds, 10 evaluation episodes. The committed baseline is
+# first tasks, 5 demos (recorded with DART-style noise 0.1), 2 seeds, 10 evaluation episodes. The committed baseline is
 # bench/configs/ci_baseline.json (bench regress).
 tasks: metaworld/drawer-close,robosuite/panda-lift,kitchen/micro-open
 encoders: [state, resnet18:random]
@@ -10,6 +10,7 @@ image_size: 48
 encoder_input_size: 48
 train_steps: 1000
 lr: 0.001
+demo_noise: 0.1
 batch: 128
 eval_episodes: 10
 eval_envs: 10

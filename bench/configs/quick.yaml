@@ -1,17 +1,21 @@
-# Every registered task in a short time on 2 cores: ResNet-18 (random) at 48 px (rendered and network input), 2 seeds,
-# 5 and 25 demos, 2000 gradient steps at lr 1e-3, 10 evaluation episodes run 10 side by side.
+# Every registered task in a short time on 2 cores (docs/validity.md, "The quick profile's
+# resolution"): ResNet-18 (random) and the privileged-state policy at 96 px (rendered and network
+# input: the smallest objects of interest span 8 px or more), 2 seeds, 10 and 25 demonstrations
+# recorded with DART-style noise 0.1, 2000 gradient steps at lr 1e-3, 50 evaluation episodes run
+# 10 side by side.
 tasks: all
 encoders: [resnet18:random, state]
-demos: [5, 25]
+demos: [10, 25]
 seeds: 2
 view: full
-image_size: 48
-encoder_input_size: 48
+image_size: 96
+encoder_input_size: 96
 head: protocol
 train_steps: 2000
 lr: 0.001
 batch: 128
-eval_episodes: 10
+demo_noise: 0.1
+eval_episodes: 50
 eval_envs: 10
 threads: 1
 encoder_threads: 2

@@ -1,6 +1,7 @@
 // The episode runner on a synthetic task (no bodies, no cameras): recording, ordering, threads.
 
 #include "bench/support/episode.h"
+#include "envs/tasks/registry.h"
 
 #include <gtest/gtest.h>
 
@@ -110,6 +111,27 @@ TEST(Episode, SameSeedSameRecord) {
   EXPECT_EQ(x.actions, y.actions);
   EXPECT_EQ(x.proprio, y.proprio);
   EXPECT_EQ(x.states, y.states);
+}
+
+TEST(Episode, ActionNoisePerturbsTheStatesAndRecordsTheExpertsActions) {
+  auto task = mb::makeTask("robosuite/panda-lift");
+  task->setRenderOptions(RenderOptions{}, false);
+  RecordOptions noisy;
+  noisy.action_noise = 0.1;
+  const EpisodeRecord plain = runExpertEpisode(*task, 7).record;
+  const EpisodeRecord a = runExpertEpisode(*task, 7, noisy).record, b = runExpertEpisode(*task, 7, noisy).record;
+  EXPECT_EQ(a.actions, b.actions);  // the noise comes from the episode seed
+  EXPECT_EQ(a.states, b.states);
+  EXPECT_EQ(a.actions.row(0), plain.actions.row(0));  // same start, the expert's action recorded
+  ASSERT_GT(a.size(), 1);
+  EXPECT_NE(a.proprio.row(1), plain.proprio.row(1));  // the executed action was perturbed
+  // Each recorded action is the expert's in the state it was taken in.
+  const SimState shape = task->world().state();
+  for (Eigen::Index t = 0; t < a.actions.rows(); ++t) {
+    const double* row = a.states.row(t).data();
+    task->world().setState(SimState::unflatten(std::vector<double>(row, row + a.states.cols()), shape));
+    EXPECT_EQ(task->expertAction().cast<float>().transpose(), a.actions.row(t)) << "step " << t;
+  }
 }
 
 TEST(Episode, ParallelResultsInIndexOrderForAnyThreadCount) {

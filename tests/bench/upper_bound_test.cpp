@@ -1,0 +1,40 @@
+// The privileged-state upper bound (bench/configs/upper-bound.yaml) on every registered task, at a
+// size that fits CI: one seed, 25 demonstrations, 20 evaluation episodes, the config's training
+// length at lr 1e-3. The full check (2 seeds, 50 episodes, lr 1e-3 and 1e-4) is in
+// docs/validity.md; this one guards against an expert change that makes a task hard to clone.
+// The bound is 70 % (14 of 20): the full check measured 90-100 % per run, and training differs in
+// the last bits between CPUs, so the margin is left for that and for binomial noise (at a true
+// 90 %, 14 or fewer of 20 has probability 1.1 %).
+
+#include "bench/support/sweep.h"
+#include "envs/tasks/registry.h"
+#include "tests/bench/bench_process.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+TEST(UpperBound, StatePolicyClonesEveryExpert) {
+  const fs::path dir = fs::temp_directory_path() / ("mb_upper_bound_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const mb::testing::BenchRun run = mb::testing::runBench(
+      "run --config upper-bound --tasks all --seeds 1 --set eval_episodes=20 --cache '" + (dir / "cache").string() +
+      "' --out '" + (dir / "run").string() + "'");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const std::vector<mb::bench::RunRecord> records = mb::bench::readRecords((dir / "run").string());
+  EXPECT_EQ(records.size(), mb::taskIds().size());
+  for (const auto& r : records) {
+    EXPECT_EQ(r.demos, 25) << r.task;
+    EXPECT_EQ(r.episodes, 20) << r.task;
+    EXPECT_GE(r.successes, 14) << r.task << ": the state policy succeeded in " << r.successes << " of " << r.episodes
+                               << " episodes; its expert is hard to clone (docs/validity.md)";
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
