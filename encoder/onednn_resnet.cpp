@@ -388,4 +388,9 @@ void OneDnnResNet::forward(const ImagesView& images, float* out, int threads) {
 
 #endif
 
+bool onednnBf16Available() {
+  const std::string isa = onednnIsa();
+  return isa == "avx512_core" || isa == "avx512_core_vnni" || isa == "avx512_core_bf16" || isa == "avx512_core_amx";
+}
+
 }  // namespace mb

@@ -48,6 +48,10 @@ bool onednnAvailable();
 /// The instruction set oneDNN dispatches to on this CPU (e.g. "avx512_core_bf16"), or "none".
 std::string onednnIsa();
 
+/// Whether oneDNN runs bf16 convolutions on this CPU: natively (AVX512-BF16, AMX) or emulated
+/// (AVX512 without BF16). On AVX2 and older it creates no bf16 primitives.
+bool onednnBf16Available();
+
 /// GFLOP/s of an n x n x n oneDNN matmul (fp32 or bf16 inputs, fp32 accumulation) on `threads`
 /// threads over at least `min_seconds`; 0 when the build lacks oneDNN.
 double onednnGemmGflops(Precision precision, int threads, int n = 2048, double min_seconds = 1.0);

@@ -116,7 +116,12 @@ class ResNetEncoder final : public Encoder {
     if (opts_.backend == Backend::onednn && !onednnAvailable()) {
       throw std::runtime_error("backend onednn requested but this build has no oneDNN engine");
     }
-    if (!cuda && opts_.backend != Backend::libtorch && onednnAvailable()) {
+    const bool bf16 = opts_.precision == Precision::bf16;
+    if (opts_.backend == Backend::onednn && bf16 && !onednnBf16Available())
+      throw std::runtime_error("backend onednn: bf16 needs AVX512 on the CPU, which offers " + onednnIsa() +
+                               "; use precision fp32 or the libtorch backend");
+    // bf16 on a CPU where oneDNN has no bf16 primitives: libtorch's (slow, emulated) bf16 kernels.
+    if (!cuda && opts_.backend != Backend::libtorch && onednnAvailable() && (!bf16 || onednnBf16Available())) {
       engine_ = std::make_unique<OneDnnResNet>(fold(model_, head_w_, head_b_), opts_.precision);
       backend_ = "onednn/cpu";
       const std::string isa = onednnIsa();

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace mb {
@@ -130,6 +131,10 @@ TEST_P(OneDnnEngine, MatchesNaiveImplementation) {
   std::mt19937 rng(3);
   for (auto& v : rgb) v = static_cast<std::uint8_t>(rng() % 256);
   for (Precision p : {Precision::fp32, Precision::bf16}) {
+    if (p == Precision::bf16 && !onednnBf16Available()) {
+      std::printf("bf16 not checked: oneDNN has no bf16 primitives on this CPU (%s)\n", onednnIsa().c_str());
+      continue;
+    }
     OneDnnResNet engine(net, p);
     std::vector<float> out(static_cast<std::size_t>(n) * net.outputDim());
     engine.forward({rgb.data(), n, h, w}, out.data(), 2);
