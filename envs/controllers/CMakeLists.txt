@@ -1,2 +1,2 @@
-add_library(envs_controllers ee_target.cpp ee_delta_controller.cpp osc_pose_controller.cpp joint_position_controller.cpp)
+add_library(envs_controllers ee_target.cpp ee_delta_controller.cpp osc_pose_controller.cpp joint_velocity_controller.cpp)
 target_link_libraries(envs_controllers PUBLIC envs_robots)

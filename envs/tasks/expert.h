@@ -7,7 +7,6 @@
 //    margin, and stays closed while it holds something.
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -57,21 +56,6 @@ inline bool holding(double opening, double width, double slack, double distance_
 /// cube's yaw about its vertical axis, n = 4), unlike the angle folded into one period.
 inline Eigen::Vector2d symmetricAngleFeatures(double angle, int n) {
   return {std::sin(n * angle), std::cos(n * angle)};
-}
-
-/// The pose at most `max_step` (m) and `max_turn` (rad) from `from` on the straight way to `to`
-/// (same frame): translation and rotation (about one fixed axis) advance by the same fraction, the
-/// largest both limits allow. Waypoints for experts that steer joints through inverse kinematics:
-/// the tcp then moves along a line and turns steadily instead of following a joint-space arc.
-inline Eigen::Isometry3d poseStepToward(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, double max_step,
-                                        double max_turn) {
-  const Eigen::AngleAxisd turn(to.linear() * from.linear().transpose());
-  const double distance = (to.translation() - from.translation()).norm();
-  const double f = std::min({1.0, max_step / std::max(distance, 1e-12), max_turn / std::max(turn.angle(), 1e-12)});
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.translation() = from.translation() + f * (to.translation() - from.translation());
-  p.linear() = Eigen::AngleAxisd(f * turn.angle(), turn.axis()).toRotationMatrix() * from.linear();
-  return p;
 }
 
 /// Gripper efforts of the 4-D and 7-D action spaces.

@@ -1,23 +1,28 @@
 #include "envs/tasks/kitchen/kitchen_task.h"
 
 #include "envs/physics/asset_path.h"
+#include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
 #include "envs/tasks/samplers.h"
+
+#include <algorithm>
 
 namespace mb {
 
 namespace {
 
+// Franka Kitchen's cameras relative to the robot base (world axes; docs/kitchen.md): left_cap2
+// looks at the original's knob1, right_cap2 at the original's microwave body origin.
 Camera kitchenCamera(const std::string& name) {
   Camera c;
   c.name = name;
-  c.fovy_deg = 50;
+  c.fovy_deg = 39.8;
   if (name == "left_cap2") {
-    c.eye = Eigen::Vector3d(0.25, -0.55, 0.9);
-    c.target = Eigen::Vector3d(-0.55, 0.35, 0.1);
+    c.eye = Eigen::Vector3d(-1.4, -1.0, 0.0);
+    c.target = Eigen::Vector3d(-0.133, 0.678, 0.426);
   } else {  // right_cap2
-    c.eye = Eigen::Vector3d(-0.3, -0.55, 0.9);
-    c.target = Eigen::Vector3d(0.25, 0.45, 0.3);
+    c.eye = Eigen::Vector3d(1.3, -0.7, 1.6);
+    c.target = Eigen::Vector3d(-0.85, 0.725, -0.2);
   }
   return c;
 }
@@ -33,17 +38,19 @@ KitchenTask::KitchenTask(const std::string& id, int horizon, const std::vector<s
   info_.action_dim = 9;
   info_.success_steps = 5;
   info_.env_step_seconds = 0.08;
-  info_.revision = 2;  // 2: the expert steps from the measured joint positions, not the servo targets
+  // 5: joint velocity actions, Franka Kitchen's cameras and start perturbation, the grasp-and-swing
+  // expert, the handle-to-tcp state (docs/kitchen.md).
+  info_.revision = 5;
   info_.cameras = cameras;
   auto scene = std::make_shared<Scene>();
   scene->timestep = 0.008;
-  // The kitchen before the robot (base at the world origin, facing +y); see docs/tasks.md.
+  // The kitchen before the robot (base at the world origin, facing +y); see docs/choices.md.
   addAssetBody(*scene, "counter", "objects/kitchen_counter.urdf", poseXYZYaw(0, 0.15, 0), true);
   addAssetBody(*scene, "burners", "objects/kitchen_burners.urdf", poseXYZYaw(-0.02, 0.25, 0), true);
   addAssetBody(*scene, "light", "objects/kitchen_light.urdf", poseXYZYaw(-0.33, 0.62, 0.27), true);
   addAssetBody(*scene, "slide_cabinet", "objects/kitchen_slide_cabinet.urdf", poseXYZYaw(0.47, 0.50, 0.55), true);
   addAssetBody(*scene, "hinge_cabinet", "objects/kitchen_hinge_cabinet.urdf", poseXYZYaw(-0.45, 0.50, 0.55), true);
-  addAssetBody(*scene, "microwave", "objects/kitchen_microwave.urdf", poseXYZYaw(-0.6, 0.32, 0, 0.6), true);
+  addAssetBody(*scene, "microwave", "objects/kitchen_microwave.urdf", poseXYZYaw(-0.6, 0.32, 0, 0.45), true);
   addAssetBody(*scene, "kettle", "objects/kitchen_kettle.urdf", poseXYZYaw(0.13, 0.5, 0.03), false);
   RobotConfig rc;
   rc.name = "panda";
@@ -59,7 +66,7 @@ KitchenTask::KitchenTask(const std::string& id, int horizon, const std::vector<s
   IkOptions o;
   o.iterations = 300;
   home_ = solveIk(robot_->chain(), start, rc.home, true, o);
-  controller_ = std::make_unique<JointPositionController>(*robot_);
+  controller_ = std::make_unique<JointVelocityController>(*scene, robot_->body(), info_.env_step_seconds);
   std::vector<Camera> cams;
   for (const auto& name : {"left_cap2", "right_cap2"}) cams.push_back(kitchenCamera(name));
   finalize(scene, cams);
@@ -79,12 +86,21 @@ KitchenTask::Joint KitchenTask::joint(const std::string& body, const std::string
 }
 
 void KitchenTask::resetRobot(std::mt19937_64& rng) {
-  Eigen::VectorXd q = home_;
-  for (int i = 0; i < 7; ++i) q[i] += sampleUniform(rng, -0.05, 0.05);
-  robot_->resetArm(*world_, q);
+  const BodySpec& spec = scene_->bodies[robot_->body()];
+  Eigen::VectorXd q(9);
+  q << home_, Robot::kFingerTravel, Robot::kFingerTravel;
+  for (int k = 0; k < 9; ++k) {
+    const LinkModel& l = spec.model->links[spec.actuators[k].link];
+    q[k] = std::clamp(q[k] + 0.05 * (l.upper - l.lower) * sampleUniform(rng, -0.5, 0.5), l.lower, l.upper);
+  }
+  robot_->resetArm(*world_, q.head<7>());
+  for (int f = 0; f < 2; ++f) {
+    world_->setJointPosition(robot_->body(), spec.actuators[7 + f].link, q[7 + f]);
+    world_->setActuatorTarget(robot_->body(), 7 + f, q[7 + f]);
+  }
 }
 
-void KitchenTask::applyAction(const Eigen::VectorXd& a) { controller_->apply(*world_, a.head<9>()); }
+void KitchenTask::applyAction(const Eigen::VectorXd& a) { controller_->apply(*world_, a); }
 
 Eigen::VectorXd KitchenTask::proprio() const {
   Eigen::VectorXd p(9);
@@ -101,30 +117,16 @@ Eigen::VectorXd KitchenTask::objectState() const {
 
 std::vector<Eigen::Vector3d> KitchenTask::markerPoints() const { return {tcp().translation()}; }
 
-Eigen::VectorXd KitchenTask::expertMove(const Eigen::Isometry3d& goal, double finger, double max_joint_step) const {
-  const Eigen::Isometry3d in_base = robot_->config().base_pose.inverse() * goal;
-  // A few seeds: the start pose turned towards the goal, with the wrist turned either way; the
-  // best solution wins (fixed seeds, so the choice is deterministic).
-  Eigen::VectorXd solution;
-  double best = 1e9;
-  for (double wrist : {0.0, M_PI / 2, -M_PI / 2}) {
-    Eigen::VectorXd seed = home_;
-    seed[0] = std::atan2(in_base.translation().y(), in_base.translation().x());
-    seed[6] += wrist;
-    IkOptions o;
-    o.iterations = 100;
-    const Eigen::VectorXd q = solveIk(robot_->chain(), in_base, seed, true, o);
-    const Eigen::Isometry3d reached = robot_->chain().forward(q);
-    const double err = (reached.translation() - in_base.translation()).norm() +
-                       0.1 * Eigen::AngleAxisd(reached.linear() * in_base.linear().transpose()).angle();
-    if (err < best - 1e-4) {
-      best = err;
-      solution = q;
-    }
-  }
-  const Eigen::VectorXd current = robot_->armPositions(*world_);
-  const Eigen::VectorXd q = current + (solution - current).cwiseMax(-max_joint_step).cwiseMin(max_joint_step);
-  return controller_->normalize(q, finger);
+Eigen::VectorXd KitchenTask::expertMove(const Eigen::Isometry3d& goal, double fingers, const Eigen::VectorXd& seed,
+                                        double gain) const {
+  IkOptions o;
+  o.iterations = 100;
+  const Eigen::VectorXd q_star = solveIk(robot_->chain(), robot_->config().base_pose.inverse() * goal, seed, true, o);
+  const Eigen::VectorXd q = robot_->armPositions(*world_);
+  Eigen::VectorXd a(9);
+  a.head<7>() = saturate(Eigen::VectorXd(controller_->stepTowards(q, q_star)), gain);
+  a.tail<2>().setConstant(fingers);
+  return a;
 }
 
 }  // namespace mb
