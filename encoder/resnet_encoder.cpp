@@ -120,8 +120,11 @@ class ResNetEncoder final : public Encoder {
     if (opts_.backend == Backend::onednn && bf16 && !onednnBf16Available())
       throw std::runtime_error("backend onednn: bf16 needs AVX512 on the CPU, which offers " + onednnIsa() +
                                "; use precision fp32 or the libtorch backend");
-    // bf16 on a CPU where oneDNN has no bf16 primitives: libtorch's (slow, emulated) bf16 kernels.
-    if (!cuda && opts_.backend != Backend::libtorch && onednnAvailable() && (!bf16 || onednnBf16Available())) {
+    // The automatic backend takes oneDNN only on AVX512 CPUs: there the engine ran at 77-99 % of
+    // the GEMM roofline (docs/encoders.md); on an AVX2-only EPYC it ran ResNet-18 at 1.9 img/s
+    // against libtorch's 76 (96 px, batch 10, 2 threads), and it has no bf16 primitives there.
+    const bool onednn = opts_.backend == Backend::onednn || (opts_.backend == Backend::automatic && onednnBf16Available());
+    if (!cuda && onednn && onednnAvailable()) {
       engine_ = std::make_unique<OneDnnResNet>(fold(model_, head_w_, head_b_), opts_.precision);
       backend_ = "onednn/cpu";
       const std::string isa = onednnIsa();
