@@ -52,8 +52,8 @@ Eigen::VectorXd PandaLiftTask::expertAction() {
   const Eigen::Vector3d tilt = t.linear().col(2).cross(Eigen::Vector3d(0, 0, -1));
   const double d = graspYawError();
   const double lateral = (tp.head<2>() - cp.head<2>()).norm();
-  // Closed on the cube (the opening at most 2 cm wider than the cube, which may turn in the fingers): lift,
-  // turning no more (the cube turns with the fingers).
+  // Closed on the cube (the opening at most 2 cm wider than the cube, which may turn in the
+  // fingers): lift, turning no more (the cube turns with the fingers).
   const double to_cube = (tp - cp).norm();
   if (holding(opening, 2 * kHalf, 0.02, to_cube, 0.03))
     return expertMove({tp.x(), tp.y(), kTableTop + 0.3}, tilt, 0.5, kGripClose, 0.35);
@@ -61,8 +61,9 @@ Eigen::VectorXd PandaLiftTask::expertAction() {
   // and the gripper closes gradually over the last 2 cm (open above, closed at the grasp point),
   // so that the command is a smooth function of the state rather than a switch on a 1 cm band.
   const double misalignment = std::max(smoothstep(0.006, 0.04, lateral), smoothstep(0.05, 0.2, std::abs(d)));
-  const double rotation_rate = std::sin(4 * d) / 4;
-  const Eigen::Vector3d rotation = tilt + Eigen::Vector3d::UnitZ() * rotation_rate * smoothstep(0.0, 0.01, opening - 2 * kHalf);
+  // The yaw turn fades out as the fingers close onto the cube.
+  const double turn = std::sin(4 * d) / 4 * smoothstep(0.0, 0.01, opening - 2 * kHalf);
+  const Eigen::Vector3d rotation = tilt + Eigen::Vector3d::UnitZ() * turn;
   const double from_grasp = std::max(0.0, tp.z() - cp.z()) + 2 * std::max(0.0, lateral - 0.012);
   const double grip = 1 - 2 * smoothstep(0.002, 0.02, from_grasp);
   return expertMove({cp.x(), cp.y(), cp.z() + 0.08 * misalignment}, rotation, 0.35, grip, 0.3);
