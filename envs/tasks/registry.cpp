@@ -1,11 +1,7 @@
 #include "envs/tasks/registry.h"
 
-#include "envs/tasks/kitchen/micro_open.h"
-#include "envs/tasks/metaworld/drawer_close.h"
-#include "envs/tasks/robosuite/panda_lift.h"
-
-#include <algorithm>
-#include <functional>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -16,12 +12,9 @@ namespace {
 
 using Factory = std::function<std::unique_ptr<Task>()>;
 
-const std::map<std::string, Factory>& factories() {
-  static const std::map<std::string, Factory> table = {
-      {"metaworld/drawer-close", [] { return std::make_unique<DrawerCloseTask>(); }},
-      {"robosuite/panda-lift", [] { return std::make_unique<PandaLiftTask>(); }},
-      {"kitchen/micro-open", [] { return std::make_unique<MicroOpenTask>(); }},
-  };
+// Built on first use, so that registrations in any translation unit's static initializers see it.
+std::map<std::string, Factory>& factories() {
+  static std::map<std::string, Factory> table;
   return table;
 }
 
@@ -32,6 +25,13 @@ std::string knownIds() {
 }
 
 }  // namespace
+
+TaskRegistration::TaskRegistration(const std::string& id, std::function<std::unique_ptr<Task>()> make) {
+  if (!factories().emplace(id, std::move(make)).second) {
+    std::fprintf(stderr, "task id '%s' is registered twice\n", id.c_str());
+    std::abort();
+  }
+}
 
 std::unique_ptr<Task> makeTask(const std::string& id) {
   auto it = factories().find(id);

@@ -2,10 +2,15 @@
 
 #include "envs/tasks/expert.h"
 #include "envs/tasks/predicates.h"
+#include "envs/tasks/registry.h"
 
 #include <algorithm>
 
 namespace mb {
+
+namespace {
+const TaskRegistration kRegistration("kitchen/micro-open", [] { return std::make_unique<MicroOpenTask>(); });
+}  // namespace
 
 MicroOpenTask::MicroOpenTask() : KitchenTask("kitchen/micro-open", 50, {"left_cap2"}) {
   door_ = joint("microwave", "micro_door");

@@ -3,9 +3,14 @@
 #include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
 #include "envs/tasks/predicates.h"
+#include "envs/tasks/registry.h"
 #include "envs/tasks/samplers.h"
 
 namespace mb {
+
+namespace {
+const TaskRegistration kRegistration("metaworld/drawer-close", [] { return std::make_unique<DrawerCloseTask>(); });
+}  // namespace
 
 DrawerCloseTask::DrawerCloseTask() : MetaWorldTask("metaworld/drawer-close", 125) {
   drawer_ = addAssetBody(*building_, "drawer", "objects/drawer.urdf", poseXYZYaw(0, 0.9, 0), true, 1.0);

@@ -2,11 +2,16 @@
 
 #include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
+#include "envs/tasks/registry.h"
 #include "envs/tasks/samplers.h"
 
 #include <cmath>
 
 namespace mb {
+
+namespace {
+const TaskRegistration kRegistration("robosuite/panda-lift", [] { return std::make_unique<PandaLiftTask>(); });
+}  // namespace
 
 PandaLiftTask::PandaLiftTask() : RoboSuiteTask("robosuite/panda-lift", 80) {
   cube_ = addAssetBody(*building_, "cube", "objects/cube.urdf", poseXYZYaw(0, 0, kTableTop + kHalf), false, 1.0);
