@@ -1259,6 +1259,8 @@ Frame: origin at the centre of the top surface, z up. Top 0.8 (x) x 0.8 (y) x 0.
         "objects/kitchen_microwave.urdf": make_microwave(),
         "objects/kitchen_kettle.urdf": kettle,
     }
+    from make_assets_metaworld import metaworld_objects  # the Meta-World-style task objects
+    urdfs.update(metaworld_objects())
     names = {}
     for rel, m in mesh_files:
         names[id(m)] = "../meshes/" + rel

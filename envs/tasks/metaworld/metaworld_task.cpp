@@ -8,10 +8,15 @@
 
 namespace mb {
 
-Eigen::Matrix3d MetaWorldTask::downward() {
-  Eigen::Matrix3d r;
-  r.col(0) = Eigen::Vector3d(0, 1, 0);
-  r.col(1) = Eigen::Vector3d(1, 0, 0);
+Eigen::Matrix3d MetaWorldTask::downward(bool fingers_along_y) {
+  Eigen::Matrix3d r;  // the tcp's y axis is the fingers' direction, its z axis the approach
+  if (fingers_along_y) {
+    r.col(0) = Eigen::Vector3d(-1, 0, 0);
+    r.col(1) = Eigen::Vector3d(0, 1, 0);
+  } else {
+    r.col(0) = Eigen::Vector3d(0, 1, 0);
+    r.col(1) = Eigen::Vector3d(1, 0, 0);
+  }
   r.col(2) = Eigen::Vector3d(0, 0, -1);
   return r;
 }
@@ -28,7 +33,21 @@ Camera metaWorldCorner(const std::string& name) {
   return c;
 }
 
-MetaWorldTask::MetaWorldTask(const std::string& id, int horizon) {
+Camera metaWorldCorner3(const std::string& name) {
+  // Meta-World's xyz_base.xml: corner3 at (0.9, 0, 1.5), euler (3.5, 2.7, 1.0), fovy 45, which looks
+  // along (-0.427, 0.317, -0.847) (docs/metaworld.md). Drawn upright (world z up), like corner.
+  Camera c;
+  c.name = name;
+  c.eye = Eigen::Vector3d(0.9, 0, 1.5);
+  c.target = c.eye + 1.5 * Eigen::Vector3d(-0.427, 0.317, -0.847);  // (0.26, 0.48, 0.23)
+  c.fovy_deg = 45;
+  return c;
+}
+
+MetaWorldTask::MetaWorldTask(const std::string& id, int horizon) : MetaWorldTask(id, horizon, downward()) {}
+
+MetaWorldTask::MetaWorldTask(const std::string& id, int horizon, const Eigen::Matrix3d& hand_orientation)
+    : hand_orientation_(hand_orientation) {
   info_.id = id;
   info_.suite = "metaworld";
   info_.robot = "sawyer";
@@ -51,13 +70,13 @@ MetaWorldTask::MetaWorldTask(const std::string& id, int horizon) {
   Workspace ws;
   ws.low = Eigen::Vector3d(-0.525, 0.348, -0.0525);
   ws.high = Eigen::Vector3d(0.525, 1.025, 0.7);
-  controller_ = std::make_unique<EndEffectorDeltaController>(*robot_, ws, 0.01, downward());
+  controller_ = std::make_unique<EndEffectorDeltaController>(*robot_, ws, 0.01, hand_orientation_);
 }
 
 void MetaWorldTask::finalizeMetaWorld(std::vector<Camera> cameras) {
   finalize(building_, std::move(cameras));
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  target.linear() = downward();
+  target.linear() = hand_orientation_;
   target.translation() = hand_init_;
   IkOptions o;
   o.iterations = 300;

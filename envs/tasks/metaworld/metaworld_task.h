@@ -12,13 +12,16 @@ namespace mb {
 
 class MetaWorldTask : public Task {
  public:
-  /// Gripper orientation of every Meta-World task (world frame): approach axis down, fingers along x.
-  static Eigen::Matrix3d downward();
+  /// Gripper orientation of the Meta-World tasks (world frame): approach axis down, fingers along
+  /// x, or along y (Meta-World's own finger direction) when `fingers_along_y`.
+  static Eigen::Matrix3d downward(bool fingers_along_y = false);
 
  protected:
   /// Builds the arena (table, robot) into `scene`; the subclass then adds its objects and calls
   /// finalizeMetaWorld.
   MetaWorldTask(const std::string& id, int horizon);
+  /// As above, with the fixed gripper orientation `hand_orientation` (world frame, e.g. downward(true)).
+  MetaWorldTask(const std::string& id, int horizon, const Eigen::Matrix3d& hand_orientation);
   void finalizeMetaWorld(std::vector<Camera> cameras);
 
   void applyAction(const Eigen::VectorXd& action) override;
@@ -36,9 +39,12 @@ class MetaWorldTask : public Task {
   std::unique_ptr<EndEffectorDeltaController> controller_;
   Eigen::Vector3d hand_init_{0, 0.6, 0.2};   ///< m, world frame
   Eigen::VectorXd home_;                     ///< arm joints putting the tcp at hand_init_
+  Eigen::Matrix3d hand_orientation_;         ///< the fixed tcp orientation (world frame)
 };
 
 /// The Meta-World 'corner' style camera used by several tasks (world frame).
 Camera metaWorldCorner(const std::string& name);
+/// Meta-World's 'corner3' camera (world frame): above and to the right of the table, looking down.
+Camera metaWorldCorner3(const std::string& name);
 
 }  // namespace mb
