@@ -28,6 +28,22 @@ double measureGemmGflops(Precision precision, int threads, int n, double min_sec
   return 2.0 * n * n * double(n) * reps / elapsed / 1e9;
 }
 
+double measureGemmGflops(int m, int k, int n, int threads, double min_seconds) {
+  setCpuThreads(threads);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor a = torch::randn({m, k}), b = torch::randn({k, n});
+  torch::Tensor c = torch::mm(a, b);
+  int reps = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double elapsed = 0;
+  do {
+    c = torch::mm(a, b);
+    ++reps;
+    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  } while (elapsed < min_seconds);
+  return 2.0 * m * k * double(n) * reps / elapsed / 1e9;
+}
+
 double resnetGflopPerImage(int depth, int size) {
   const ResNetArch arch = resnetArch(depth);
   auto out = [](int in, int k, int s, int p) { return (in + 2 * p - k) / s + 1; };

@@ -12,6 +12,11 @@ namespace mb {
 /// bf16), on `threads` threads, timed over at least `min_seconds` after one warm-up product.
 double measureGemmGflops(Precision precision, int threads, int n = 2048, double min_seconds = 1.0);
 
+/// GFLOP/s of an (m x k) x (k x n) fp32 matrix product through libtorch (at::mm, the BLAS) on
+/// `threads` threads, timed over at least `min_seconds` after one warm-up product: the rate a
+/// layer of that shape can reach.
+double measureGemmGflops(int m, int k, int n, int threads, double min_seconds = 1.0);
+
 /// GFLOP (2 x multiply-adds of every convolution) of one forward pass of the torchvision ResNet of
 /// `depth` (18, 34, 50, 101, 152) on a size x size image; throws std::invalid_argument on other depths.
 double resnetGflopPerImage(int depth, int size);

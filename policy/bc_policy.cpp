@@ -10,8 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 namespace mb::policy {
 
@@ -25,8 +27,15 @@ Head parseHead(const std::string& s) {
 
 namespace {
 
+// Widths of the hidden layers of each head, input side first.
+std::vector<int64_t> hiddenSizes(Head head) {
+  return head == Head::protocol ? std::vector<int64_t>{512, 256, 128} : std::vector<int64_t>{256, 256};
+}
+
 constexpr int64_t kFormatMagic = 0x6D62706F6C696379;  // "mbpolicy"
 
+// A head's parameters and buffers, kept as a module so that save/load see named tensors. The
+// computation is forward() and backward() below.
 struct NetImpl : torch::nn::Module {
   explicit NetImpl(const PolicyConfig& c) {
     const int64_t d = c.input_dim;
@@ -36,35 +45,154 @@ struct NetImpl : torch::nn::Module {
       ln = register_module("norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
     else
       bn = register_module("norm", torch::nn::BatchNorm1d(d));
-    const std::vector<int64_t> hidden = c.head == Head::protocol ? std::vector<int64_t>{512, 256, 128}
-                                                                  : std::vector<int64_t>{256, 256};
     int64_t in = d;
-    for (int64_t h : hidden) {
-      mlp->push_back(torch::nn::Linear(in, h));
+    for (int64_t h : hiddenSizes(c.head)) {
+      layers.push_back(torch::nn::Linear(in, h));
+      mlp->push_back(layers.back());
       mlp->push_back(torch::nn::ReLU());
       in = h;
     }
-    mlp->push_back(torch::nn::Linear(in, c.action_dim));
+    layers.push_back(torch::nn::Linear(in, c.action_dim));
+    mlp->push_back(layers.back());
     register_module("mlp", mlp);
     torch::NoGradGuard guard;
-    for (auto& m : mlp->modules(false)) {
-      if (auto* lin = m->as<torch::nn::Linear>()) {
-        torch::nn::init::orthogonal_(lin->weight);
-        torch::nn::init::zeros_(lin->bias);
-      }
+    for (auto& lin : layers) {
+      torch::nn::init::orthogonal_(lin->weight);
+      torch::nn::init::zeros_(lin->bias);
     }
-  }
-  torch::Tensor forward(torch::Tensor x) {
-    x = (x - in_mean) / in_std;
-    x = ln ? ln->forward(x) : bn->forward(x);
-    return torch::tanh(mlp->forward(x));
   }
   torch::Tensor in_mean, in_std;
   torch::nn::LayerNorm ln{nullptr};
   torch::nn::BatchNorm1d bn{nullptr};
   torch::nn::Sequential mlp;
+  std::vector<torch::nn::Linear> layers;  ///< the Linear layers of `mlp`, input first
 };
 TORCH_MODULE(Net);
+
+constexpr double kNormEps = 1e-5;      // LayerNorm's and BatchNorm1d's epsilon
+constexpr double kBnMomentum = 0.1;    // BatchNorm1d's running-statistics momentum
+constexpr double kBeta1 = 0.9, kBeta2 = 0.999, kAdamEps = 1e-8;  // Adam's defaults
+
+// What a forward pass keeps for the backward pass.
+struct Activations {
+  torch::Tensor normed;              // input after standardization and normalization, before the affine
+  std::vector<torch::Tensor> input;  // input of each Linear layer (after the affine, then after each ReLU)
+};
+
+// The head on x (rows x input_dim): standardization, LayerNorm or BatchNorm1d (batch statistics
+// when `training`, which also updates the running ones), the MLP, tanh. The operations are written
+// out (rather than run through the modules and autograd) so that training can run its own
+// backward pass, one head per thread. `keep` receives what backward() needs. No grad mode.
+torch::Tensor forward(NetImpl& n, const torch::Tensor& x, bool training, Activations* keep) {
+  torch::Tensor z = (x - n.in_mean) / n.in_std, normed, weight, bias;
+  if (n.ln) {
+    const torch::Tensor centered = z - z.mean(1, /*keepdim=*/true);
+    normed = centered * torch::rsqrt(centered.pow(2).mean(1, /*keepdim=*/true) + kNormEps);
+    weight = n.ln->weight;
+    bias = n.ln->bias;
+  } else {
+    torch::Tensor mean, var;
+    if (training) {
+      mean = z.mean(0);
+      var = (z - mean).pow(2).mean(0);
+      const double rows = static_cast<double>(z.size(0));
+      n.bn->running_mean.mul_(1 - kBnMomentum).add_(mean, kBnMomentum);
+      n.bn->running_var.mul_(1 - kBnMomentum).add_(var, kBnMomentum * rows / std::max(1.0, rows - 1));
+      n.bn->num_batches_tracked.add_(1);
+    } else {
+      mean = n.bn->running_mean;
+      var = n.bn->running_var;
+    }
+    normed = (z - mean) * torch::rsqrt(var + kNormEps);
+    weight = n.bn->weight;
+    bias = n.bn->bias;
+  }
+  torch::Tensor h = normed * weight + bias;
+  if (keep) {
+    keep->normed = normed;
+    keep->input.clear();
+  }
+  for (size_t i = 0; i < n.layers.size(); ++i) {
+    if (keep) keep->input.push_back(h);
+    h = torch::addmm(n.layers[i]->bias, h, n.layers[i]->weight.t());
+    h = i + 1 < n.layers.size() ? torch::relu(h) : torch::tanh(h);
+  }
+  return h;
+}
+
+// The parameters of a head in a fixed order: the norm's weight and bias, then each Linear's weight
+// and bias.
+std::vector<torch::Tensor> parameterList(NetImpl& n) {
+  std::vector<torch::Tensor> p;
+  if (n.ln) {
+    p = {n.ln->weight, n.ln->bias};
+  } else {
+    p = {n.bn->weight, n.bn->bias};
+  }
+  for (auto& l : n.layers) {
+    p.push_back(l->weight);
+    p.push_back(l->bias);
+  }
+  return p;
+}
+
+// Gradients of the mean squared error between out (= forward(x)) and y, in parameterList order.
+std::vector<torch::Tensor> backward(NetImpl& n, const Activations& act, const torch::Tensor& out,
+                                    const torch::Tensor& y) {
+  const size_t layers = n.layers.size();
+  std::vector<torch::Tensor> grads(2 + 2 * layers);
+  torch::Tensor d = (out - y) * (2.0 / static_cast<double>(out.numel())) * (1 - out * out);  // through tanh
+  for (size_t i = layers; i-- > 0;) {
+    grads[2 + 2 * i] = d.t().mm(act.input[i]);
+    grads[3 + 2 * i] = d.sum(0);
+    d = d.mm(n.layers[i]->weight);
+    if (i > 0) d = d * (act.input[i] > 0);  // through the ReLU whose output fed layer i
+  }
+  grads[0] = (d * act.normed).sum(0);
+  grads[1] = d.sum(0);
+  return grads;
+}
+
+// One head's training: its module, data rows, sampler and Adam moments (PyTorch's Adam, no
+// weight decay).
+struct HeadTraining {
+  NetImpl* net = nullptr;
+  std::vector<int64_t> offset, length;  // rows of each demonstration in the shared tables
+  std::mt19937_64 rng;
+  std::vector<torch::Tensor> params, m, v;
+  int64_t adam_steps = 0;
+  double first_sum = 0, last_sum = 0;
+  std::string error;
+
+  void step(const torch::Tensor& x, const torch::Tensor& y, const PolicyConfig& c, int64_t step, int64_t window) {
+    torch::Tensor index = torch::empty({c.batch}, torch::kLong);
+    int64_t* idx = index.data_ptr<int64_t>();
+    const auto n_demos = static_cast<uint64_t>(offset.size());
+    for (int b = 0; b < c.batch; ++b) {
+      const uint64_t k = rng() % n_demos;
+      idx[b] = offset[k] + static_cast<int64_t>(rng() % static_cast<uint64_t>(length[k]));
+    }
+    Activations act;
+    const torch::Tensor yb = y.index_select(0, index);
+    const torch::Tensor out = forward(*net, x.index_select(0, index), true, &act);
+    const double loss = (out - yb).pow(2).mean().item<double>();
+    if (!std::isfinite(loss)) {
+      error = "policy: training loss became " + std::to_string(loss) + " at step " + std::to_string(step);
+      return;
+    }
+    if (step < window) first_sum += loss;
+    if (step >= c.steps - window) last_sum += loss;
+    const std::vector<torch::Tensor> grads = backward(*net, act, out, yb);
+    ++adam_steps;
+    const double bc1 = 1 - std::pow(kBeta1, static_cast<double>(adam_steps));
+    const double bc2 = 1 - std::pow(kBeta2, static_cast<double>(adam_steps));
+    for (size_t i = 0; i < params.size(); ++i) {
+      m[i].mul_(kBeta1).add_(grads[i], 1 - kBeta1);
+      v[i].mul_(kBeta2).addcmul_(grads[i], grads[i], 1 - kBeta2);
+      params[i].addcdiv_(m[i], (v[i].sqrt() / std::sqrt(bc2)).add_(kAdamEps), -c.lr / bc1);
+    }
+  }
+};
 
 void checkConfig(const PolicyConfig& c) {
   if (c.input_dim < 1 || c.action_dim < 1)
@@ -78,13 +206,24 @@ void checkConfig(const PolicyConfig& c) {
 
 }  // namespace
 
+double trainGflopPerStep(const PolicyConfig& c) {
+  double macs = 0;
+  int64_t in = c.input_dim;
+  for (int64_t h : hiddenSizes(c.head)) {
+    macs += double(in + 1) * h;
+    in = h;
+  }
+  macs += double(in + 1) * c.action_dim;
+  return 3.0 * 2.0 * macs * c.batch / 1e9;
+}
+
 struct BcPolicy::Impl {
   Net net{nullptr};
 };
 
 BcPolicy::BcPolicy(const PolicyConfig& config) : config_(config), impl_(std::make_unique<Impl>()) {
   checkConfig(config_);
-  setCpuThreads(config_.threads);
+  setCpuThreads(1);  // initialization on one thread: the weights never depend on `threads`
   torch::manual_seed(config_.seed);
   impl_->net = Net(config_);
 }
@@ -93,82 +232,161 @@ BcPolicy::~BcPolicy() = default;
 
 TrainStats BcPolicy::train(const std::vector<DemoData>& demos, const std::function<void(int64_t)>& on_step,
                            int64_t every) {
+  return trainTogether({{this, &demos}}, on_step, every)[0];
+}
+
+std::vector<TrainStats> trainTogether(const std::vector<TrainJob>& jobs, const std::function<void(int64_t)>& on_step,
+                                      int64_t every) {
   if (every < 1) throw std::invalid_argument("policy: callback interval must be at least 1, got " + std::to_string(every));
-  if (demos.empty()) throw std::invalid_argument("policy: no demonstrations to train on");
-  const int64_t d = config_.input_dim, a = config_.action_dim;
+  if (jobs.empty()) throw std::invalid_argument("policy: no policies to train");
+  const PolicyConfig& c0 = jobs[0].policy->config();
+  for (size_t h = 0; h < jobs.size(); ++h) {
+    const PolicyConfig& c = jobs[h].policy->config();
+    if (c.head != c0.head || c.input_dim != c0.input_dim || c.action_dim != c0.action_dim || c.lr != c0.lr ||
+        c.batch != c0.batch || c.steps != c0.steps || c.threads != c0.threads)
+      throw std::invalid_argument("policy: policies trained together must share head, sizes, lr, batch, steps and "
+                                  "threads; policy " + std::to_string(h) + " differs from policy 0");
+    for (size_t g = 0; g < h; ++g)
+      if (jobs[g].policy == jobs[h].policy) throw std::invalid_argument("policy: a policy is listed twice");
+  }
+  const int64_t d = c0.input_dim, a = c0.action_dim;
+  std::vector<HeadTraining> heads(jobs.size());
+  // All heads' rows in one table; head h samples its own demonstrations' rows.
+  std::vector<int64_t> first(jobs.size() + 1, 0);
   int64_t total = 0;
-  std::vector<int64_t> offset, length;
-  for (size_t k = 0; k < demos.size(); ++k) {
-    const auto& demo = demos[k];
-    if (demo.steps < 1 || static_cast<int64_t>(demo.inputs.size()) != demo.steps * d ||
-        static_cast<int64_t>(demo.actions.size()) != demo.steps * a)
-      throw std::invalid_argument("policy: demonstration " + std::to_string(k) + " has " + std::to_string(demo.steps) +
-                                  " steps but " + std::to_string(demo.inputs.size()) + " input and " +
-                                  std::to_string(demo.actions.size()) + " action values (input_dim " +
-                                  std::to_string(d) + ", action_dim " + std::to_string(a) + ")");
-    offset.push_back(total);
-    length.push_back(demo.steps);
-    total += demo.steps;
+  for (size_t h = 0; h < jobs.size(); ++h) {
+    const std::vector<DemoData>& demos = *jobs[h].demos;
+    if (demos.empty()) throw std::invalid_argument("policy: no demonstrations to train on");
+    first[h] = total;
+    for (size_t k = 0; k < demos.size(); ++k) {
+      const auto& demo = demos[k];
+      if (demo.steps < 1 || static_cast<int64_t>(demo.inputs.size()) != demo.steps * d ||
+          static_cast<int64_t>(demo.actions.size()) != demo.steps * a)
+        throw std::invalid_argument("policy: demonstration " + std::to_string(k) + " has " +
+                                    std::to_string(demo.steps) + " steps but " + std::to_string(demo.inputs.size()) +
+                                    " input and " + std::to_string(demo.actions.size()) +
+                                    " action values (input_dim " + std::to_string(d) + ", action_dim " +
+                                    std::to_string(a) + ")");
+      heads[h].offset.push_back(total);
+      heads[h].length.push_back(demo.steps);
+      total += demo.steps;
+    }
   }
+  first[jobs.size()] = total;
+  torch::NoGradGuard no_grad;
   torch::Tensor x = torch::empty({total, d}), y = torch::empty({total, a});
-  for (size_t k = 0; k < demos.size(); ++k) {
-    std::copy(demos[k].inputs.begin(), demos[k].inputs.end(), x.data_ptr<float>() + offset[k] * d);
-    std::copy(demos[k].actions.begin(), demos[k].actions.end(), y.data_ptr<float>() + offset[k] * a);
-  }
-  setCpuThreads(config_.threads);
-  torch::manual_seed(config_.seed);
-  auto& net = impl_->net;
-  if (config_.standardize) {
-    torch::NoGradGuard guard;
-    net->in_mean.copy_(x.mean(0));
-    // Features (nearly) constant over the demonstrations are only centered: dividing by a tiny std
-    // would turn the smallest deviation at evaluation into a huge input.
-    torch::Tensor sd = x.std(0, /*unbiased=*/false);
-    net->in_std.copy_(torch::where(sd < 1e-3, torch::ones_like(sd), sd));
-  }
-  net->train();
-  torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(config_.lr));
-  std::mt19937_64 rng(config_.seed);
-  const auto n_demos = static_cast<uint64_t>(demos.size());
-  torch::Tensor index = torch::empty({config_.batch}, torch::kLong);
-  TrainStats stats;
-  stats.steps = config_.steps;
-  const int64_t window = std::min<int64_t>(100, config_.steps);
-  double first = 0, last = 0;
-  for (int64_t step = 0; step < config_.steps; ++step) {
-    int64_t* idx = index.data_ptr<int64_t>();
-    for (int b = 0; b < config_.batch; ++b) {
-      const uint64_t k = rng() % n_demos;
-      idx[b] = offset[k] + static_cast<int64_t>(rng() % static_cast<uint64_t>(length[k]));
+  for (size_t h = 0; h < jobs.size(); ++h)
+    for (size_t k = 0; k < jobs[h].demos->size(); ++k) {
+      const DemoData& demo = (*jobs[h].demos)[k];
+      std::copy(demo.inputs.begin(), demo.inputs.end(), x.data_ptr<float>() + heads[h].offset[k] * d);
+      std::copy(demo.actions.begin(), demo.actions.end(), y.data_ptr<float>() + heads[h].offset[k] * a);
     }
-    opt.zero_grad();
-    torch::Tensor loss = torch::mse_loss(net->forward(x.index_select(0, index)), y.index_select(0, index));
-    loss.backward();
-    opt.step();
-    const double l = loss.item<double>();
-    if (!std::isfinite(l)) throw std::runtime_error("policy: training loss became " + std::to_string(l) + " at step " + std::to_string(step));
-    if (step < window) first += l;
-    if (step >= config_.steps - window) last += l;
-    if (on_step && ((step + 1) % every == 0 || step + 1 == config_.steps)) {
-      on_step(step + 1);
-      net->train();  // act() switched to evaluation mode
-      setCpuThreads(config_.threads);
+  for (size_t h = 0; h < jobs.size(); ++h) {
+    HeadTraining& t = heads[h];
+    t.net = jobs[h].policy->impl_->net.get();
+    t.rng.seed(jobs[h].policy->config().seed);
+    if (jobs[h].policy->config().standardize) {
+      const torch::Tensor rows = x.slice(0, first[h], first[h + 1]);
+      t.net->in_mean.copy_(rows.mean(0));
+      // Features (nearly) constant over the demonstrations are only centered: dividing by a tiny std
+      // would turn the smallest deviation at evaluation into a huge input.
+      torch::Tensor sd = rows.std(0, /*unbiased=*/false);
+      t.net->in_std.copy_(torch::where(sd < 1e-3, torch::ones_like(sd), sd));
+    }
+    t.net->train();
+    t.params = parameterList(*t.net);
+    for (const auto& p : t.params) {
+      t.m.push_back(torch::zeros_like(p));
+      t.v.push_back(torch::zeros_like(p));
     }
   }
-  net->eval();
-  stats.first_loss = first / window;
-  stats.final_loss = last / window;
+  // Heads run on `threads` threads, each head on one thread from start to end of a stretch of
+  // steps, with a single-threaded BLAS: a head's numbers do not depend on the thread count or on
+  // the heads beside it.
+  const int workers = std::max(1, std::min<int>(c0.threads, static_cast<int>(jobs.size())));
+  const int64_t window = std::min<int64_t>(100, c0.steps);
+  auto runStretch = [&](int64_t from, int64_t to) {
+    setCpuThreads(1);  // OpenBLAS single-threaded (a global setting), before any worker starts
+    auto work = [&](int w) {
+      setCpuThreads(1);
+      torch::NoGradGuard guard;  // grad mode is per thread
+      for (size_t h = static_cast<size_t>(w); h < heads.size(); h += static_cast<size_t>(workers))
+        for (int64_t s = from; s < to && heads[h].error.empty(); ++s) heads[h].step(x, y, c0, s, window);
+    };
+    if (workers == 1) {
+      work(0);
+    } else {
+      std::vector<std::thread> pool;
+      std::vector<std::exception_ptr> failures(static_cast<size_t>(workers));
+      for (int w = 0; w < workers; ++w)
+        pool.emplace_back([&, w] {
+          try {
+            work(w);
+          } catch (...) {
+            failures[static_cast<size_t>(w)] = std::current_exception();
+          }
+        });
+      for (auto& t : pool) t.join();
+      for (auto& f : failures)
+        if (f) std::rethrow_exception(f);
+    }
+    for (size_t h = 0; h < heads.size(); ++h)
+      if (!heads[h].error.empty())
+        throw std::runtime_error(heads[h].error + (heads.size() > 1 ? " (policy " + std::to_string(h) + ")" : ""));
+  };
+  const int64_t stretch = on_step ? every : c0.steps;
+  for (int64_t from = 0; from < c0.steps; from += stretch) {
+    const int64_t to = std::min(c0.steps, from + stretch);
+    runStretch(from, to);
+    if (on_step) {
+      on_step(to);
+      for (auto& t : heads) t.net->train();  // act() switched to evaluation mode
+    }
+  }
+  std::vector<TrainStats> stats(jobs.size());
+  for (size_t h = 0; h < jobs.size(); ++h) {
+    heads[h].net->eval();
+    stats[h].steps = c0.steps;
+    stats[h].first_loss = heads[h].first_sum / window;
+    stats[h].final_loss = heads[h].last_sum / window;
+  }
   return stats;
+}
+
+double backwardCheck(const PolicyConfig& config, int64_t rows) {
+  checkConfig(config);
+  torch::manual_seed(config.seed);
+  NetImpl net(config);
+  const torch::Tensor x = torch::randn({rows, config.input_dim}) * 2 + 0.5;
+  const torch::Tensor y = torch::rand({rows, config.action_dim}) * 1.8 - 0.9;
+  std::vector<torch::Tensor> ours;
+  {
+    torch::NoGradGuard guard;
+    // Move the parameters off their initial values (zero biases, unit norm weights) so every term counts.
+    for (auto& p : parameterList(net)) p.add_(torch::randn_like(p) * 0.1);
+    Activations act;
+    const torch::Tensor out = forward(net, x, true, &act);
+    ours = backward(net, act, out, y);
+  }
+  const std::vector<torch::Tensor> params = parameterList(net);
+  const torch::Tensor loss = (forward(net, x, true, nullptr) - y).pow(2).mean();
+  const std::vector<torch::Tensor> reference = torch::autograd::grad({loss}, params);
+  double worst = 0;
+  for (size_t i = 0; i < params.size(); ++i) {
+    const double scale = reference[i].abs().max().item<double>() + 1e-12;
+    worst = std::max(worst, (ours[i] - reference[i]).abs().max().item<double>() / scale);
+  }
+  return worst;
 }
 
 std::vector<float> BcPolicy::act(const float* inputs, int64_t rows) const {
   std::vector<float> out(static_cast<size_t>(rows * config_.action_dim));
   if (rows == 0) return out;
-  setCpuThreads(config_.threads);
+  setCpuThreads(1);  // rows are few (one per environment): one thread, numbers independent of `threads`
   torch::NoGradGuard guard;
   impl_->net->eval();
-  torch::Tensor x = torch::from_blob(const_cast<float*>(inputs), {rows, config_.input_dim}, torch::kFloat);
-  torch::Tensor y = impl_->net->forward(x).contiguous();
+  const torch::Tensor x = torch::from_blob(const_cast<float*>(inputs), {rows, config_.input_dim}, torch::kFloat);
+  const torch::Tensor y = forward(*impl_->net, x, false, nullptr).contiguous();
   std::copy(y.data_ptr<float>(), y.data_ptr<float>() + y.numel(), out.begin());
   return out;
 }

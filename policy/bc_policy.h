@@ -32,7 +32,7 @@ struct PolicyConfig {
   int batch = 128;       ///< samples per gradient step
   int64_t steps = 55000; ///< gradient steps
   uint64_t seed = 0;     ///< weight initialization and sampling
-  int threads = 1;       ///< libtorch intra-op threads (fixed, for reproducibility)
+  int threads = 1;       ///< threads over the heads trained together; initialization and act() use one
 };
 
 /// One demonstration: `steps` rows of inputs (input_dim floats each) and of expert actions.
@@ -49,6 +49,35 @@ struct TrainStats {
   double final_loss = 0;  ///< mean MSE of the last min(100, steps) steps
 };
 
+class BcPolicy;
+
+/// GFLOP of one training step of a head with `config`'s architecture and batch: the forward
+/// pass's 2 x multiply-adds of every Linear layer, times 3 for the backward pass (gradients of
+/// inputs and of weights).
+double trainGflopPerStep(const PolicyConfig& config);
+
+/// One head of a joint training: the policy to train and its demonstrations (borrowed, not owned).
+struct TrainJob {
+  BcPolicy* policy = nullptr;
+  const std::vector<DemoData>* demos = nullptr;
+};
+
+/// Trains several policies at once, each exactly as BcPolicy::train would alone: its own seed
+/// (sampling), data, standardization and Adam moments. The heads are spread over the config's
+/// `threads` threads, each head running its forward pass, backward pass and Adam step on one
+/// thread with a single-threaded BLAS, so a head's weights are bit-identical whether it trains
+/// alone or beside others and whatever the thread count (tests/policy/policy_test.cpp checks).
+/// The policies must share head, input_dim, action_dim, lr, batch, steps and threads; throws
+/// std::invalid_argument otherwise, for a policy listed twice, or for the data errors of train().
+/// `on_step(done)` is called every `every` steps and at the end; it may run the policies (act).
+std::vector<TrainStats> trainTogether(const std::vector<TrainJob>& jobs,
+                                      const std::function<void(int64_t)>& on_step = {}, int64_t every = 1000);
+
+/// Largest difference, relative to the largest gradient of each parameter, between the gradients
+/// of training's hand-written backward pass and libtorch autograd's, for a head of `config`
+/// (weights perturbed from their initial values) on `rows` random input rows; a test hook.
+double backwardCheck(const PolicyConfig& config, int64_t rows);
+
 /// A BC policy: an MLP head with its own weights, trained on demonstrations, run on batches.
 /// Training and inference are deterministic for the same config, data and thread count.
 class BcPolicy {
@@ -60,7 +89,7 @@ class BcPolicy {
   BcPolicy(const BcPolicy&) = delete;
   BcPolicy& operator=(const BcPolicy&) = delete;
 
-  /// Trains for config.steps Adam steps on MSE; each sample draws a demonstration uniformly, then a
+  /// Trains for config.steps Adam steps on MSE (trainTogether with this policy alone); each sample draws a demonstration uniformly, then a
   /// step uniformly within it (std::mt19937_64 seeded with config.seed). `on_step(done)` is called
   /// every `every` steps and at the end, if given; it may run the policy (act), training resumes in
   /// training mode after it. Throws std::invalid_argument for empty data, rows of the wrong size or
@@ -79,6 +108,8 @@ class BcPolicy {
   const PolicyConfig& config() const { return config_; }
 
  private:
+  friend std::vector<TrainStats> trainTogether(const std::vector<TrainJob>&, const std::function<void(int64_t)>&,
+                                               int64_t);
   struct Impl;
   PolicyConfig config_;
   std::unique_ptr<Impl> impl_;

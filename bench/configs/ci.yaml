@@ -14,5 +14,5 @@ demo_noise: 0.1
 batch: 128
 eval_episodes: 10
 eval_envs: 10
-threads: 1
+threads: 2
 encoder_threads: 2

@@ -18,5 +18,5 @@ eval_episodes: 100
 eval_envs: 10
 demo_seed: 0
 eval_seed: 1000000
-threads: 1
+threads: 2
 encoder_threads: 2

@@ -18,5 +18,5 @@ batch: 128
 demo_noise: 0.1
 eval_episodes: 50
 eval_envs: 10
-threads: 1
+threads: 2
 encoder_threads: 2

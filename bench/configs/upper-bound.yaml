@@ -15,4 +15,4 @@ lr: 0.001
 batch: 128
 eval_episodes: 50
 eval_envs: 10
-threads: 1
+threads: 2

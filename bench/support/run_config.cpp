@@ -273,7 +273,7 @@ void emitBody(YAML::Emitter& e, const RunConfig& c, bool axes) {
     e << YAML::Key << "demo_noise" << YAML::Value << noise;
   }
   e << YAML::Key << "eval_seed" << YAML::Value << c.eval_seed;
-  e << YAML::Key << "threads" << YAML::Value << c.threads;
+  if (axes) e << YAML::Key << "threads" << YAML::Value << c.threads;
   e << YAML::Key << "encoder_threads" << YAML::Value << c.encoder_threads;
   if (axes) e << YAML::Key << "sim_threads" << YAML::Value << c.sim_threads;
   e << YAML::Key << "save_policies" << YAML::Value << c.save_policies;

@@ -43,7 +43,7 @@ struct RunConfig {
   /// per action entry; the recorded action is the expert's): 0 = none (docs/validity.md).
   double demo_noise = 0;
   uint64_t eval_seed = 1000000;                       ///< run r evaluates on eval_seed + r * 100000 + i
-  int threads = 1;                                    ///< libtorch threads of the policy (1 is fastest for these small MLPs)
+  int threads = 1;                                    ///< threads over the BC heads of an encoder and task trained together (no effect on results)
   int encoder_threads = 2;                            ///< encoder threads
   int sim_threads = 2;                                ///< threads generating demonstrations and stepping evaluation envs
   bool save_policies = false;                         ///< keep each trained policy under <out>/policies
@@ -56,7 +56,7 @@ struct RunConfig {
   int maxDemos(const std::string& suite) const;
   /// The resolved config as YAML (every key).
   std::string toYaml() const;
-  /// 16 hex digits over every key that changes a run's result (all but tasks, encoders, demos, seeds, cache, sim_threads).
+  /// 16 hex digits over every key that changes a run's result (all but tasks, encoders, demos, seeds, cache, threads, sim_threads).
   std::string settingsHash() const;
 };
 

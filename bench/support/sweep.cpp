@@ -263,16 +263,21 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
     std::string features_of;  // encoder whose demo features are in `embed`
     std::vector<std::vector<float>> embed(static_cast<size_t>(max_count));
     int64_t embed_dim = 0;
-    for (const auto& run : todo) {
+    // The runs of one encoder train their heads together (policy::trainTogether: the numbers of
+    // each alone), then are evaluated one by one.
+    for (size_t group = 0; group < todo.size();) {
+      size_t group_end = group;
+      while (group_end < todo.size() && todo[group_end].encoder == todo[group].encoder) ++group_end;
+      const std::string& enc = todo[group].encoder;
       const auto t0 = clock::now();
-      const bool state = run.encoder == kStateEncoder;
+      const bool state = enc == kStateEncoder;
       Encoder* encoder = nullptr;
       if (!state) {
-        auto& slot = encoders[run.encoder];
-        if (!slot) slot = makeEncoder(run.encoder, eo);
+        auto& slot = encoders[enc];
+        if (!slot) slot = makeEncoder(enc, eo);
         encoder = slot.get();
         if (!features) features = std::make_unique<FeatureCache>((fs::path(cache) / "features").string());
-        if (features_of != run.encoder) {
+        if (features_of != enc) {
           embed_dim = observationEmbedDim(*encoder, info);
           for (int k = 0; k < max_count; ++k) {
             auto& rows = embed[k];
@@ -284,7 +289,7 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
                 std::copy(f.row(t), f.row(t) + f.dim, rows.data() + t * embed_dim + cam * f.dim);
             }
           }
-          features_of = run.encoder;
+          features_of = enc;
         }
       }
       policy::ObservationSpec spec;
@@ -296,89 +301,119 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
         spec.frames = c.temp ? 3 : 1;
         spec.proprio = c.proprio;
       }
-      std::vector<policy::DemoData> data(static_cast<size_t>(run.demos));
-      for (int k = 0; k < run.demos; ++k) {
+      // Rows of the most demonstrations; a run with fewer takes the first ones.
+      std::vector<policy::DemoData> data(static_cast<size_t>(max_count));
+      for (int k = 0; k < max_count; ++k) {
         const auto& l = lite[k];
         data[k].steps = l.steps;
         data[k].inputs = policy::composeEpisode(spec, l.steps, state ? nullptr : embed[k].data(), embed_dim,
                                                 l.state.data(), l.state_dim, l.proprio.data(), l.proprio_dim);
         data[k].actions = l.actions;
       }
-      policy::PolicyConfig pc;
-      pc.head = policy::parseHead(c.head);
-      pc.input_dim = spec.inputDim(embed_dim, lite[0].state_dim, lite[0].proprio_dim);
-      pc.action_dim = lite[0].action_dim;
-      pc.standardize = state;
-      pc.lr = c.lr;
-      pc.batch = c.batch;
-      pc.steps = c.trainSteps(info.suite);
-      pc.seed = static_cast<uint64_t>(run.seed);
-      pc.threads = c.threads;
-      policy::BcPolicy bc(pc);
-      std::vector<uint64_t> seeds;
-      for (int i = 0; i < c.eval_episodes; ++i)
-        seeds.push_back(c.eval_seed + static_cast<uint64_t>(run.seed) * 100000 + static_cast<uint64_t>(i));
+      std::map<int, std::vector<policy::DemoData>> first_demos;  // demos -> the first `demos` rows
+      std::vector<std::unique_ptr<policy::BcPolicy>> heads;
+      std::vector<policy::TrainJob> jobs;
+      std::vector<std::vector<uint64_t>> eval_seeds;
+      for (size_t i = group; i < group_end; ++i) {
+        const Todo& run = todo[i];
+        auto& demos = first_demos[run.demos];
+        if (demos.empty()) demos.assign(data.begin(), data.begin() + run.demos);
+        policy::PolicyConfig pc;
+        pc.head = policy::parseHead(c.head);
+        pc.input_dim = spec.inputDim(embed_dim, lite[0].state_dim, lite[0].proprio_dim);
+        pc.action_dim = lite[0].action_dim;
+        pc.standardize = state;
+        pc.lr = c.lr;
+        pc.batch = c.batch;
+        pc.steps = c.trainSteps(info.suite);
+        pc.seed = static_cast<uint64_t>(run.seed);
+        pc.threads = c.threads;
+        heads.push_back(std::make_unique<policy::BcPolicy>(pc));
+        jobs.push_back({heads.back().get(), &demos});
+        std::vector<uint64_t> seeds;
+        for (int e = 0; e < c.eval_episodes; ++e)
+          seeds.push_back(c.eval_seed + static_cast<uint64_t>(run.seed) * 100000 + static_cast<uint64_t>(e));
+        eval_seeds.push_back(std::move(seeds));
+      }
       EvalSetup setup;
       setup.render = render;
       setup.encoder = encoder;
       setup.spec = spec;
       setup.sim_threads = c.sim_threads;
       // eval_every > 0: evaluated during training too; the best evaluation counts (R3M's protocol).
-      std::vector<std::pair<int64_t, EvalResult>> evaluations;
-      double eval_s = 0;
-      auto evaluate = [&](int64_t step) {
+      std::vector<std::vector<std::pair<int64_t, EvalResult>>> evaluations(heads.size());
+      std::vector<double> eval_s(heads.size(), 0);
+      auto evaluate = [&](size_t h, int64_t step) {
         const auto e0 = clock::now();
-        evaluations.emplace_back(step, evaluatePolicy(envs, setup, bc, seeds));
-        eval_s += std::chrono::duration<double>(clock::now() - e0).count();
+        evaluations[h].emplace_back(step, evaluatePolicy(envs, setup, *heads[h], eval_seeds[h]));
+        eval_s[h] += std::chrono::duration<double>(clock::now() - e0).count();
       };
-      const policy::TrainStats ts =
-          c.eval_every > 0 ? bc.train(data, evaluate, c.eval_every) : bc.train(data);
-      if (c.eval_every == 0) evaluate(ts.steps);
-      const double train_s = std::chrono::duration<double>(clock::now() - t0).count() - eval_s;
-      if (c.save_policies)
-        bc.save((fs::path(out_dir) / "policies" / specStem(run.encoder) / fileStem(task_id) /
-                 (c.view + "_" + ablation + "_d" + std::to_string(run.demos) + "_s" + std::to_string(run.seed) + ".pt"))
-                    .string());
-      size_t best = evaluations.size() - 1;  // the final evaluation, unless an earlier one did better
-      for (size_t i = 0; i < evaluations.size(); ++i)
-        if (evaluations[i].second.successes > evaluations[best].second.successes) best = i;
-      const EvalResult& er = evaluations[best].second;
-      nlohmann::json over_training = nlohmann::json::array();
-      for (const auto& [step, r] : evaluations) over_training.push_back({step, r.successes});
+      const auto t_train = clock::now();
+      const std::vector<policy::TrainStats> train_stats =
+          c.eval_every > 0 ? policy::trainTogether(
+                                 jobs,
+                                 [&](int64_t step) {
+                                   for (size_t h = 0; h < heads.size(); ++h) evaluate(h, step);
+                                 },
+                                 c.eval_every)
+                           : policy::trainTogether(jobs);
+      double all_eval_s = 0;
+      for (double e : eval_s) all_eval_s += e;
+      const double train_s = std::chrono::duration<double>(clock::now() - t_train).count() - all_eval_s;
+      const double features_s = std::chrono::duration<double>(t_train - t0).count();
+      for (size_t h = 0; h < heads.size(); ++h) {
+        const Todo& run = todo[group + h];
+        const policy::TrainStats& ts = train_stats[h];
+        const std::vector<uint64_t>& seeds = eval_seeds[h];
+        if (c.eval_every == 0) evaluate(h, ts.steps);
+        if (c.save_policies)
+          heads[h]->save((fs::path(out_dir) / "policies" / specStem(run.encoder) / fileStem(task_id) /
+                          (c.view + "_" + ablation + "_d" + std::to_string(run.demos) + "_s" +
+                           std::to_string(run.seed) + ".pt"))
+                             .string());
+        size_t best = evaluations[h].size() - 1;  // the final evaluation, unless an earlier one did better
+        for (size_t i = 0; i < evaluations[h].size(); ++i)
+          if (evaluations[h][i].second.successes > evaluations[h][best].second.successes) best = i;
+        const EvalResult& er = evaluations[h][best].second;
+        nlohmann::json over_training = nlohmann::json::array();
+        for (const auto& [step, r] : evaluations[h]) over_training.push_back({step, r.successes});
 
-      nlohmann::json j = {{"encoder", run.encoder},
-                          {"task", task_id},
-                          {"suite", info.suite},
-                          {"view", c.view},
-                          {"marker", c.mark},
-                          {"temp", c.temp},
-                          {"ablation", ablation},
-                          {"demos", run.demos},
-                          {"seed", run.seed},
-                          {"episodes", static_cast<int>(seeds.size())},
-                          {"successes", er.successes},
-                          {"success_rate", er.rate()},
-                          {"eval_seeds", {seeds.front(), seeds.back()}},
-                          {"eval_policy_steps", er.policy_steps},
-                          {"selection", c.eval_every > 0 ? "best-over-training" : "final"},
-                          {"successes_over_training", over_training},
-                          {"selected_step", evaluations[best].first},
-                          {"demo_seeds", {reader.seed(0), reader.seed(run.demos - 1)}},
-                          {"train_steps", ts.steps},
-                          {"train_loss_first", ts.first_loss},
-                          {"train_loss_final", ts.final_loss},
-                          {"head", c.head},
-                          {"settings", settings}};
-      writeFileAtomic(run.path, j.dump(2) + "\n");
-      ++summary.done;
-      progress.advance();
-      const double total_s = std::chrono::duration<double>(clock::now() - t0).count();
-      std::printf("%s %s %s %s demos=%d seed=%d: %d/%d (%s) loss %s, train %s eval %s\n", run.encoder.c_str(),
-                  task_id.c_str(), c.view.c_str(), ablation.c_str(), run.demos, run.seed, er.successes,
-                  static_cast<int>(seeds.size()), format("%.1f %%", 100.0 * er.rate()).c_str(),
-                  format("%.4f -> %.4f", ts.first_loss, ts.final_loss).c_str(), format("%.1f s", train_s).c_str(),
-                  format("%.1f s", total_s - train_s).c_str());
+        nlohmann::json j = {{"encoder", run.encoder},
+                            {"task", task_id},
+                            {"suite", info.suite},
+                            {"view", c.view},
+                            {"marker", c.mark},
+                            {"temp", c.temp},
+                            {"ablation", ablation},
+                            {"demos", run.demos},
+                            {"seed", run.seed},
+                            {"episodes", static_cast<int>(seeds.size())},
+                            {"successes", er.successes},
+                            {"success_rate", er.rate()},
+                            {"eval_seeds", {seeds.front(), seeds.back()}},
+                            {"eval_policy_steps", er.policy_steps},
+                            {"selection", c.eval_every > 0 ? "best-over-training" : "final"},
+                            {"successes_over_training", over_training},
+                            {"selected_step", evaluations[h][best].first},
+                            {"demo_seeds", {reader.seed(0), reader.seed(run.demos - 1)}},
+                            {"train_steps", ts.steps},
+                            {"train_loss_first", ts.first_loss},
+                            {"train_loss_final", ts.final_loss},
+                            {"head", c.head},
+                            {"settings", settings}};
+        writeFileAtomic(run.path, j.dump(2) + "\n");
+        ++summary.done;
+        progress.advance();
+        std::printf("%s %s %s %s demos=%d seed=%d: %d/%d (%s) loss %s, eval %s\n", run.encoder.c_str(),
+                    task_id.c_str(), c.view.c_str(), ablation.c_str(), run.demos, run.seed, er.successes,
+                    static_cast<int>(seeds.size()), format("%.1f %%", 100.0 * er.rate()).c_str(),
+                    format("%.4f -> %.4f", ts.first_loss, ts.final_loss).c_str(), format("%.1f s", eval_s[h]).c_str());
+        std::fflush(stdout);
+      }
+      std::printf("%s %s: %zu heads trained together in %s (features %s)\n", enc.c_str(), task_id.c_str(),
+                  heads.size(), format("%.1f s", train_s).c_str(), format("%.1f s", features_s).c_str());
       std::fflush(stdout);
+      group = group_end;
     }
   }
   progress.finish();

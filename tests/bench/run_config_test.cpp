@@ -55,6 +55,7 @@ TEST(RunConfig, FileThenCommandLine) {
   RunConfig d = c;
   d.seeds = 9;
   d.tasks = "kitchen";
+  d.threads = 2;  // threads over heads trained together: the numbers of each alone
   EXPECT_EQ(d.settingsHash(), c.settingsHash());
   d.lr = 0.5;
   EXPECT_NE(d.settingsHash(), c.settingsHash());

@@ -103,6 +103,64 @@ TEST(BcPolicy, LearnsAndIsDeterministic) {
   }
 }
 
+// Heads trained together (different seeds, data and standardization) end with the same weights,
+// to the last bit, as each trained alone: the batched kernels never mix one head's numbers with
+// another's.
+TEST(BcPolicy, TrainedTogetherEqualsTrainedAlone) {
+  const auto demos = makeDemos(5, 30, 6, 2, 4);
+  const std::vector<DemoData> fewer(demos.begin(), demos.begin() + 2);
+  for (Head head : {Head::protocol, Head::r3m}) {
+    PolicyConfig base = smallConfig(head);
+    base.steps = 100;
+    std::vector<PolicyConfig> configs(3, base);
+    configs[1].seed = 11;
+    configs[2].seed = 12;
+    configs[2].standardize = true;
+    const std::vector<const std::vector<DemoData>*> data = {&demos, &fewer, &demos};
+    std::vector<std::unique_ptr<BcPolicy>> alone, together;
+    std::vector<TrainJob> jobs;
+    std::vector<TrainStats> alone_stats;
+    for (size_t h = 0; h < configs.size(); ++h) {
+      alone.push_back(std::make_unique<BcPolicy>(configs[h]));
+      alone_stats.push_back(alone.back()->train(*data[h]));
+      PolicyConfig on_two = configs[h];
+      on_two.threads = 2;  // heads spread over two threads: still the numbers of each alone
+      together.push_back(std::make_unique<BcPolicy>(on_two));
+      jobs.push_back({together.back().get(), data[h]});
+    }
+    const std::vector<TrainStats> together_stats = trainTogether(jobs);
+    ASSERT_EQ(together_stats.size(), 3u);
+    for (size_t h = 0; h < configs.size(); ++h) {
+      EXPECT_EQ(together_stats[h].first_loss, alone_stats[h].first_loss) << to_string(head) << " head " << h;
+      EXPECT_EQ(together_stats[h].final_loss, alone_stats[h].final_loss) << to_string(head) << " head " << h;
+      EXPECT_EQ(together[h]->act(demos[3].inputs.data(), 30), alone[h]->act(demos[3].inputs.data(), 30))
+          << to_string(head) << " head " << h;
+    }
+    EXPECT_NE(together[0]->act(demos[3].inputs.data(), 30), together[1]->act(demos[3].inputs.data(), 30));
+  }
+}
+
+// Training's hand-written backward pass gives autograd's gradients (float rounding apart).
+TEST(BcPolicy, BackwardMatchesAutograd) {
+  for (Head head : {Head::protocol, Head::r3m}) {
+    PolicyConfig c = smallConfig(head);
+    c.input_dim = 9;
+    c.action_dim = 3;
+    EXPECT_LT(backwardCheck(c, 17), 1e-4) << to_string(head);
+  }
+}
+
+TEST(BcPolicy, TrainTogetherRejectsMismatchedPolicies) {
+  const auto demos = makeDemos(2, 10, 6, 2, 1);
+  BcPolicy p(smallConfig(Head::protocol));
+  PolicyConfig other = smallConfig(Head::protocol);
+  other.lr = 1e-4;
+  BcPolicy q(other);
+  EXPECT_THROW(trainTogether({{&p, &demos}, {&q, &demos}}), std::invalid_argument);
+  EXPECT_THROW(trainTogether({{&p, &demos}, {&p, &demos}}), std::invalid_argument);
+  EXPECT_THROW(trainTogether({}), std::invalid_argument);
+}
+
 TEST(BcPolicy, SaveLoadRoundTripAndDamagedFile) {
   const fs::path dir = fs::temp_directory_path() / ("mb_policy_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
