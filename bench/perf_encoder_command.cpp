@@ -1,5 +1,5 @@
 // `bench perf encoder`: encoder throughput beside PyTorch eager on the same inputs and beside the
-// machine's GEMM rate (the roofline).
+// CPU's measured multiply-add peak (the roofline).
 
 #include "bench/command.h"
 #include "bench/support/options.h"
@@ -214,17 +214,21 @@ void run(const PerfEncoderArgs& args) {
   for (int s : args.sizes) inputs[s] = images_file(dir, s, max_batch);
 
   std::printf("# bench perf encoder\n\nthreads %d, oneDNN ISA %s, BLAS %s\n", threads, onednnIsa().c_str(), blasLibrary().c_str());
-  // The roofline: the faster of libtorch's at::mm (the BLAS for fp32) and a oneDNN matmul.
+  // The roofline: the CPU's measured multiply-add peak at this thread count and precision (no GEMM
+  // or convolution can beat it); the GEMM rates beside it say how close a library product gets.
   std::map<std::string, double> gemm;
   for (const auto& p : args.precisions) {
     if (!args.roofline) break;
-    double torch_mm = 0, dnnl_mm = 0;
+    double peak = 0, torch_mm = 0, dnnl_mm = 0;
     for (int k = 0; k < 3; ++k) {  // best of three, as the timings below
+      peak = std::max(peak, measurePeakGflops(parsePrecision(p), threads, 0.5));
       torch_mm = std::max(torch_mm, measureGemmGflops(parsePrecision(p), threads, 2048, 0.5));
       dnnl_mm = std::max(dnnl_mm, onednnGemmGflops(parsePrecision(p), threads, 2048, 0.5));
     }
-    gemm[p] = std::max(torch_mm, dnnl_mm);
-    std::printf("GEMM 2048^3 %s: libtorch at::mm %.0f GFLOP/s, oneDNN matmul %.0f GFLOP/s\n", p.c_str(), torch_mm, dnnl_mm);
+    gemm[p] = peak;
+    std::printf("%s: peak %.0f GFLOP/s (%s, measured); GEMM 2048^3: libtorch at::mm %.0f GFLOP/s, oneDNN matmul %.0f "
+                "GFLOP/s\n",
+                p.c_str(), peak, peakIsa(parsePrecision(p)).c_str(), torch_mm, dnnl_mm);
   }
   std::fflush(stdout);
 
@@ -307,7 +311,7 @@ void run(const PerfEncoderArgs& args) {
 CommandRegistration reg([](CLI::App& app) {
   auto args = std::make_shared<PerfEncoderArgs>();
   CLI::App* perf = subcommandGroup(app, "perf", "Measure speeds (run `bench perf --help` for the parts)");
-  auto* cmd = perf->add_subcommand("encoder", "Encoder images/s beside PyTorch eager and the GEMM roofline");
+  auto* cmd = perf->add_subcommand("encoder", "Encoder images/s beside PyTorch eager and the roofline (the CPU's measured peak)");
   cmd->add_option("--depths", args->depths, "ResNet depths")->delimiter(',')->capture_default_str();
   cmd->add_option("--sizes", args->sizes, "input sizes in pixels")->delimiter(',')->capture_default_str();
   cmd->add_option("--precisions", args->precisions, "fp32 and/or bf16")->delimiter(',')->capture_default_str();
@@ -316,12 +320,13 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("--min-time", args->min_time, "seconds per measurement of each side, in two rounds alternating ours and PyTorch; the fastest batch counts")->capture_default_str();
   cmd->add_option("--python", args->python, "Python with torch and torchvision for the eager baseline ('none' to skip)")
       ->capture_default_str();
-  cmd->add_flag("!--no-roofline", args->roofline, "skip the GEMM measurement");
+  cmd->add_flag("!--no-roofline", args->roofline, "skip the peak and GEMM measurements");
   cmd->add_option("--backend", args->backend, "our backend: auto, onednn or libtorch")->capture_default_str();
   cmd->footer(
       "Random-weight ResNets on random images; ours includes uint8 -> normalized conversion, as does the\n"
       "PyTorch baseline (fp32: plain eager; bf16: the faster of channels-last + CPU autocast and a\n"
-      "channels-last bf16 model). Roofline = GEMM rate / GFLOP per image. Prints a Markdown table.");
+      "channels-last bf16 model). Roofline = the CPU's measured multiply-add peak / GFLOP per image.\n"
+      "Prints a Markdown table.");
   cmd->callback([args]() { run(*args); });
 });
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -19,6 +20,7 @@ namespace {
 
 struct RegressArgs {
   std::string baseline, run, write;
+  bool force = false;
   double z = 2.0;
 };
 
@@ -70,6 +72,8 @@ std::map<RunKey, Count> readBaseline(const std::string& path) {
 void run(const RegressArgs& a) {
   const auto records = readRecords(a.run);
   if (!a.write.empty()) {
+    if (std::filesystem::exists(a.write) && !a.force)
+      throw std::runtime_error("baseline " + a.write + " exists; pass --force to replace it");
     nlohmann::json runs = nlohmann::json::array();
     for (const auto& r : records)
       runs.push_back({{"encoder", r.encoder}, {"task", r.task}, {"view", r.view}, {"ablation", r.ablation},
@@ -112,6 +116,11 @@ void run(const RegressArgs& a) {
     p.second.n += it->second.n;
   }
   for (const auto& [key, p] : pooled) check(keyText(key), p.first, p.second);
+  int unchecked = 0;
+  for (const auto& [key, c] : now) unchecked += base.count(key) == 0;
+  if (unchecked > 0)
+    std::printf("\n%d runs have no baseline entry (new tasks or settings?): regenerate the baseline to check them "
+                "(docs/run.md, bench regress)\n", unchecked);
   if (failures > 0)
     throw std::runtime_error(std::to_string(failures) + " of " + std::to_string(checks) + " checks fell below the baseline " +
                              a.baseline + " (z = " + std::to_string(a.z) + ")");
@@ -124,6 +133,7 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("run", a->run, "run folder written by bench run")->required();
   cmd->add_option("--baseline", a->baseline, "baseline JSON (written by --write-baseline)");
   cmd->add_option("--write-baseline", a->write, "write the run's counts as a baseline to this file instead of checking");
+  cmd->add_flag("--force", a->force, "let --write-baseline replace an existing file");
   cmd->add_option("--z", a->z, "normal quantile of the allowed drop")->check(CLI::Range(0.0, 10.0))->capture_default_str();
   cmd->footer(
       "Each baseline run, and each (encoder, task, view, ablation) pooled over demos and seeds, fails when\n"

@@ -17,6 +17,14 @@ double measureGemmGflops(Precision precision, int threads, int n = 2048, double 
 /// layer of that shape can reach.
 double measureGemmGflops(int m, int k, int n, int threads, double min_seconds = 1.0);
 
+/// The CPU's peak arithmetic rate in GFLOP/s on `threads` threads, measured rather than looked up:
+/// each thread runs independent chains of fused multiply-adds on the widest vectors the CPU has
+/// (AVX512 or AVX2+FMA; for bf16, AVX512-BF16 dot products where present, else the fp32 rate) for
+/// at least `min_seconds`. No GEMM can beat it (AMX units aside, which it does not use).
+double measurePeakGflops(Precision precision, int threads, double min_seconds = 0.5);
+/// Which instructions measurePeakGflops uses for `precision` on this CPU, e.g. "AVX512 FMA".
+std::string peakIsa(Precision precision);
+
 /// GFLOP (2 x multiply-adds of every convolution) of one forward pass of the torchvision ResNet of
 /// `depth` (18, 34, 50, 101, 152) on a size x size image; throws std::invalid_argument on other depths.
 double resnetGflopPerImage(int depth, int size);

@@ -227,6 +227,11 @@ TEST_F(Sweep, RegressFiresOnADropNotOnNoise) {
   }
   const std::string file = (dir_ / "baseline.json").string();
   ASSERT_EQ(bench("regress '" + base.string() + "' --write-baseline '" + file + "'").status, 0);
+  // An existing baseline is replaced only with --force.
+  const Result again = bench("regress '" + worse.string() + "' --write-baseline '" + file + "'");
+  EXPECT_EQ(again.status, 1) << again.output;
+  EXPECT_NE(again.output.find("--force"), std::string::npos) << again.output;
+  ASSERT_EQ(bench("regress '" + base.string() + "' --write-baseline '" + file + "' --force").status, 0);
   const Result same = bench("regress --baseline '" + file + "' '" + base.string() + "'");
   EXPECT_EQ(same.status, 0) << same.output;
   const Result noise = bench("regress --baseline '" + file + "' '" + noisy.string() + "'");
