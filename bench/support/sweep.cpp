@@ -10,8 +10,6 @@
 #include "policy/bc_policy.h"
 #include "policy/observation.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -50,44 +48,16 @@ std::string specStem(const std::string& spec) {
 std::string recordPath(const std::string& out_dir, const std::string& encoder, const std::string& task,
                        const std::string& view, const std::string& ablation, int demos, int seed) {
   return (fs::path(out_dir) / "records" / specStem(encoder) / fileStem(task) /
-          (view + "_" + ablation + "_d" + std::to_string(demos) + "_s" + std::to_string(seed) + ".json"))
+          (runFileStem(view, ablation, demos, seed) + ".json"))
       .string();
 }
 
 RunRecord readRecord(const std::string& path) {
-  std::ifstream f(path);
+  std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error("record " + path + ": cannot read");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(f);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("record " + path + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-  RunRecord r;
-  r.path = path;
-  auto field = [&](const char* name) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(name)) throw std::runtime_error("record " + path + ": missing field '" + name + "'");
-    return j.at(name);
-  };
-  try {
-    r.encoder = field("encoder").get<std::string>();
-    r.task = field("task").get<std::string>();
-    r.suite = field("suite").get<std::string>();
-    r.view = field("view").get<std::string>();
-    r.ablation = field("ablation").get<std::string>();
-    r.settings = field("settings").get<std::string>();
-    r.demos = field("demos").get<int>();
-    r.seed = field("seed").get<int>();
-    r.episodes = field("episodes").get<int>();
-    r.successes = field("successes").get<int>();
-    r.success_rate = field("success_rate").get<double>();
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error("record " + path + ": bad field type (" + std::string(e.what()) + ")");
-  }
-  if (r.episodes < 1 || r.successes < 0 || r.successes > r.episodes)
-    throw std::runtime_error("record " + path + ": successes " + std::to_string(r.successes) + " of " +
-                             std::to_string(r.episodes) + " episodes is impossible");
-  return r;
+  std::ostringstream text;
+  text << f.rdbuf();
+  return parseRecord(text.str(), path);
 }
 
 std::vector<RunRecord> readRecords(const std::string& run_dir) {
@@ -368,40 +338,37 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
         if (c.eval_every == 0) evaluate(h, ts.steps);
         if (c.save_policies)
           heads[h]->save((fs::path(out_dir) / "policies" / specStem(run.encoder) / fileStem(task_id) /
-                          (c.view + "_" + ablation + "_d" + std::to_string(run.demos) + "_s" +
-                           std::to_string(run.seed) + ".pt"))
+                          (runFileStem(c.view, ablation, run.demos, run.seed) + ".pt"))
                              .string());
         size_t best = evaluations[h].size() - 1;  // the final evaluation, unless an earlier one did better
         for (size_t i = 0; i < evaluations[h].size(); ++i)
           if (evaluations[h][i].second.successes > evaluations[h][best].second.successes) best = i;
         const EvalResult& er = evaluations[h][best].second;
-        nlohmann::json over_training = nlohmann::json::array();
-        for (const auto& [step, r] : evaluations[h]) over_training.push_back({step, r.successes});
-
-        nlohmann::json j = {{"encoder", run.encoder},
-                            {"task", task_id},
-                            {"suite", info.suite},
-                            {"view", c.view},
-                            {"marker", c.mark},
-                            {"temp", c.temp},
-                            {"ablation", ablation},
-                            {"demos", run.demos},
-                            {"seed", run.seed},
-                            {"episodes", static_cast<int>(seeds.size())},
-                            {"successes", er.successes},
-                            {"success_rate", er.rate()},
-                            {"eval_seeds", {seeds.front(), seeds.back()}},
-                            {"eval_policy_steps", er.policy_steps},
-                            {"selection", c.eval_every > 0 ? "best-over-training" : "final"},
-                            {"successes_over_training", over_training},
-                            {"selected_step", evaluations[h][best].first},
-                            {"demo_seeds", {reader.seed(0), reader.seed(run.demos - 1)}},
-                            {"train_steps", ts.steps},
-                            {"train_loss_first", ts.first_loss},
-                            {"train_loss_final", ts.final_loss},
-                            {"head", c.head},
-                            {"settings", settings}};
-        writeFileAtomic(run.path, j.dump(2) + "\n");
+        RunRecord record;
+        record.encoder = run.encoder;
+        record.task = task_id;
+        record.suite = info.suite;
+        record.view = c.view;
+        record.marker = c.mark;
+        record.temp = c.temp;
+        record.ablation = ablation;
+        record.demos = run.demos;
+        record.seed = run.seed;
+        record.episodes = static_cast<int>(seeds.size());
+        record.successes = er.successes;
+        record.success_rate = er.rate();
+        record.eval_seeds = {seeds.front(), seeds.back()};
+        record.eval_policy_steps = er.policy_steps;
+        record.selection = c.eval_every > 0 ? "best-over-training" : "final";
+        for (const auto& [step, r] : evaluations[h]) record.successes_over_training.emplace_back(step, r.successes);
+        record.selected_step = evaluations[h][best].first;
+        record.demo_seeds = {reader.seed(0), reader.seed(run.demos - 1)};
+        record.train_steps = ts.steps;
+        record.train_loss_first = ts.first_loss;
+        record.train_loss_final = ts.final_loss;
+        record.head = c.head;
+        record.settings = settings;
+        writeFileAtomic(run.path, recordJson(record));
         ++summary.done;
         progress.advance();
         std::printf("%s %s %s %s demos=%d seed=%d: %d/%d (%s) loss %s, eval %s\n", run.encoder.c_str(),

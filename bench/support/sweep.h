@@ -3,19 +3,12 @@
 // cache, BC training, closed-loop evaluation, one JSON record per run, resumable.
 
 #include "bench/support/run_config.h"
+#include "bench/support/run_record.h"
 
 #include <string>
 #include <vector>
 
 namespace mb::bench {
-
-/// One finished run, as stored in <run dir>/records/.../*.json.
-struct RunRecord {
-  std::string encoder, task, suite, view, ablation, settings;
-  int demos = 0, seed = 0, episodes = 0, successes = 0;
-  double success_rate = 0;
-  std::string path;  ///< file it was read from
-};
 
 /// What a sweep did.
 struct SweepSummary {
@@ -32,14 +25,15 @@ inline constexpr const char* kStateEncoder = "state";
 /// atomically. Throws std::runtime_error naming the record when one exists with other settings.
 SweepSummary runSweep(const RunConfig& config, const std::string& out_dir);
 
-/// Path of the record of one run inside `out_dir`.
+/// Path of the record of one run inside `out_dir`: records/ENCODER/TASK/runFileStem(...).json.
 std::string recordPath(const std::string& out_dir, const std::string& encoder, const std::string& task,
                        const std::string& view, const std::string& ablation, int demos, int seed);
 
 /// Every record under `run_dir`/records, sorted by path; throws std::runtime_error naming a file
 /// that is not a valid record, or the folder when it has no records.
 std::vector<RunRecord> readRecords(const std::string& run_dir);
-/// Reads one record file; throws std::runtime_error naming it and the missing or bad field.
+/// Reads one record file (parseRecord); throws std::runtime_error naming it and the missing or bad
+/// field.
 RunRecord readRecord(const std::string& path);
 
 /// Writes `content` to `path` through `path`.tmp and a rename (creates parent folders).

@@ -1,0 +1,101 @@
+// The run record's JSON round trip: every field written is read back, each one is required, and
+// records from before the schema version still read for their core fields.
+
+#include "bench/support/run_record.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+using mb::bench::RunRecord;
+
+// A record whose every field differs from its default.
+RunRecord fullRecord() {
+  RunRecord r;
+  r.encoder = "motion=runs/m.pt";
+  r.task = "metaworld/drawer-close";
+  r.suite = "metaworld";
+  r.view = "no-robot";
+  r.ablation = "temp_mark";
+  r.marker = true;
+  r.temp = true;
+  r.demos = 25;
+  r.seed = 3;
+  r.episodes = 50;
+  r.successes = 41;
+  r.success_rate = 0.82;
+  r.eval_seeds = {2000300000, 2000300049};
+  r.eval_policy_steps = 1234;
+  r.selection = "best-over-training";
+  r.successes_over_training = {{1000, 30}, {2000, 41}};
+  r.selected_step = 2000;
+  r.demo_seeds = {0, 27};
+  r.train_steps = 2000;
+  r.train_loss_first = 0.25;
+  r.train_loss_final = 0.0125;
+  r.head = "r3m";
+  r.settings = "0123456789abcdef";
+  return r;
+}
+
+TEST(RunRecord, RoundTripKeepsEveryField) {
+  const RunRecord r = fullRecord();
+  const std::string text = mb::bench::recordJson(r);
+  const RunRecord back = mb::bench::parseRecord(text, "r.json");
+  EXPECT_TRUE(back == r) << text;
+  EXPECT_EQ(back.path, "r.json");
+  EXPECT_EQ(mb::bench::recordJson(back), text) << "writing what was read gives the same bytes";
+}
+
+TEST(RunRecord, EveryWrittenFieldIsRequired) {
+  const nlohmann::json j = nlohmann::json::parse(mb::bench::recordJson(fullRecord()));
+  EXPECT_EQ(j.at("schema_version").get<int>(), mb::bench::kRecordSchemaVersion);
+  EXPECT_EQ(j.size(), 24u) << "23 fields and the schema version";
+  for (const auto& [key, value] : j.items()) {
+    if (key == "schema_version") continue;
+    nlohmann::json less = j;
+    less.erase(key);
+    try {
+      mb::bench::parseRecord(less.dump(), "less.json");
+      ADD_FAILURE() << "a record without '" << key << "' was read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + key + "'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("less.json"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(RunRecord, LegacyNewerAndBadRecords) {
+  // Before the schema version: the core fields only.
+  const std::string legacy =
+      R"({"encoder": "state", "task": "kitchen/micro-open", "suite": "kitchen", "view": "full", "ablation": "full",
+          "settings": "x", "demos": 5, "seed": 1, "episodes": 10, "successes": 7, "success_rate": 0.7})";
+  const RunRecord r = mb::bench::parseRecord(legacy, "old.json");
+  EXPECT_EQ(r.schema_version, 0);
+  EXPECT_EQ(r.successes, 7);
+  EXPECT_EQ(r.head, "");
+
+  nlohmann::json newer = nlohmann::json::parse(mb::bench::recordJson(fullRecord()));
+  newer["schema_version"] = mb::bench::kRecordSchemaVersion + 1;
+  EXPECT_THROW(mb::bench::parseRecord(newer.dump(), "new.json"), std::runtime_error);
+
+  nlohmann::json impossible = nlohmann::json::parse(mb::bench::recordJson(fullRecord()));
+  impossible["successes"] = 51;
+  EXPECT_THROW(mb::bench::parseRecord(impossible.dump(), "bad.json"), std::runtime_error);
+  nlohmann::json mistyped = nlohmann::json::parse(mb::bench::recordJson(fullRecord()));
+  mistyped["demos"] = "many";
+  try {
+    mb::bench::parseRecord(mistyped.dump(), "typed.json");
+    ADD_FAILURE() << "a mistyped field was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'demos'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(mb::bench::parseRecord("{\"encoder\": ", "cut.json"), std::runtime_error);
+  EXPECT_EQ(mb::bench::runFileStem("no-robot", "mark", 10, 2), "no-robot_mark_d10_s2");
+}
+
+}  // namespace
