@@ -569,8 +569,22 @@ ImportedCheckpoint importCheckpoint(const std::string& path, CheckpointFormat fo
     }
   }
   out.arch = inferResnetArch(out.backbone, path);
+  // A NaN or infinite weight or statistic gives NaN or all-zero features, which would score as a
+  // policy input; a negative variance gives NaN. Both are errors naming the tensor.
+  auto checkFinite = [&](const std::string& key, const torch::Tensor& v) {
+    const int64_t bad = v.numel() - torch::isfinite(v).sum().item<int64_t>();
+    if (bad > 0)
+      fail(path, "tensor '" + key + "' has " + std::to_string(bad) + " non-finite values (NaN or infinity) of " +
+                     std::to_string(v.numel()));
+  };
   for (auto& [k, v] : out.backbone) {
-    if (v.is_floating_point()) v = v.to(torch::kFloat32);
+    if (!v.is_floating_point()) continue;
+    v = v.to(torch::kFloat32);
+    checkFinite(k, v);
+    if (k.size() >= 12 && k.compare(k.size() - 12, 12, ".running_var") == 0) {
+      const int64_t negative = (v < 0).sum().item<int64_t>();
+      if (negative > 0) fail(path, "tensor '" + k + "' has " + std::to_string(negative) + " negative variances");
+    }
   }
   if (out.head_weight.defined()) {
     if (out.head_weight.dim() != 2 || out.head_weight.size(1) != out.arch.featureDim() || out.head_bias.dim() != 1 ||
@@ -582,6 +596,8 @@ ImportedCheckpoint importCheckpoint(const std::string& path, CheckpointFormat fo
     }
     out.head_weight = out.head_weight.to(torch::kFloat32);
     out.head_bias = out.head_bias.to(torch::kFloat32);
+    checkFinite("module.convnet.fc.weight", out.head_weight);
+    checkFinite("module.convnet.fc.bias", out.head_bias);
   }
   return out;
 }

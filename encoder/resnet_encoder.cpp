@@ -10,6 +10,7 @@
 #include "encoder/resnet.h"
 
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <regex>
@@ -190,6 +191,12 @@ class ResNetEncoder final : public Encoder {
         }
       }
     }
+    for (std::size_t i = 0; i < out.values.size(); ++i)
+      if (!std::isfinite(out.values[i]))
+        throw std::runtime_error("encoder " + name_ + " (" + backend_ + "): feature " +
+                                 std::to_string(i % static_cast<std::size_t>(out.dim)) + " of image " +
+                                 std::to_string(i / static_cast<std::size_t>(out.dim)) + " of the batch is " +
+                                 std::to_string(out.values[i]) + "; non-finite features are never a policy input");
     return out;
   }
 

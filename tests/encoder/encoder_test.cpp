@@ -139,12 +139,26 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"missing", "imagenet", "bad_missing.pth", {"missing", "layer3.1.bn2.running_var"}},
                       BadCase{"unexpected", "imagenet", "bad_unexpected.pth", {"unexpected", "layer4.1.extra.weight"}},
                       BadCase{"not_a_tensor", "imagenet", "bad_value.pth", {"layer1.0.conv1.weight", "not a tensor"}},
+                      BadCase{"nan_weights", "imagenet", "bad_nan.pth", {"conv1.weight", "non-finite"}},
+                      BadCase{"inf_bn_statistic", "imagenet", "bad_inf_bn.pth", {"layer2.1.bn1.running_var", "non-finite"}},
+                      BadCase{"negative_variance", "imagenet", "bad_negative_var.pth", {"layer3.0.bn2.running_var", "negative"}},
                       BadCase{"no_such_file", "imagenet", "does_not_exist.pth", {"cannot open"}},
                       BadCase{"wrong_wrapper", "vip", "r3m.pth", {"'vip'", "'r3m'"}},
                       BadCase{"vip_without_head", "vip", "imagenet18.pth", {"'vip'"}},
                       BadCase{"motion_tag", "motion", "vicreg.pth", {"'format'"}},
                       BadCase{"mocov2_missing_wrapper", "mocov2", "vicreg.pth", {"'state_dict'"}}),
     [](const auto& info) { return info.param.name; });
+
+// Finite weights whose arithmetic overflows give non-finite features: an error, not a policy input.
+TEST(Encode, NonFiniteFeaturesAreAnError) {
+  auto e = makeEncoder("imagenet=" + fixtures().file("overflow.pth"), testOptions());
+  try {
+    e->encode(fixtures().images.view());
+    FAIL() << "non-finite features were returned";
+  } catch (const std::runtime_error& err) {
+    EXPECT_NE(std::string(err.what()).find("non-finite features"), std::string::npos) << err.what();
+  }
+}
 
 TEST(BadSpec, NamesTheSpecAndTheForms) {
   EXPECT_NE(errorOf("alexnet:random").find("is not one of"), std::string::npos);

@@ -158,6 +158,20 @@ torch.save(sd, os.path.join(out, "bad_missing.pth"))
 sd = without_fc(r18.state_dict())
 sd["layer4.1.extra.weight"] = torch.zeros(3)
 torch.save(sd, os.path.join(out, "bad_unexpected.pth"))
+sd = without_fc(r18.state_dict())
+sd["conv1.weight"] = torch.full_like(sd["conv1.weight"], float("nan"))
+torch.save(sd, os.path.join(out, "bad_nan.pth"))
+sd = without_fc(r18.state_dict())
+sd["layer2.1.bn1.running_var"] = sd["layer2.1.bn1.running_var"].clone()  # not the model's own buffer
+sd["layer2.1.bn1.running_var"][3] = float("inf")
+torch.save(sd, os.path.join(out, "bad_inf_bn.pth"))
+sd = without_fc(r18.state_dict())
+sd["conv1.weight"] = sd["conv1.weight"] * 1e37  # finite, but the first convolution overflows
+torch.save(sd, os.path.join(out, "overflow.pth"))
+sd = without_fc(r18.state_dict())
+sd["layer3.0.bn2.running_var"] = sd["layer3.0.bn2.running_var"].clone()
+sd["layer3.0.bn2.running_var"][0] = -1.0
+torch.save(sd, os.path.join(out, "bad_negative_var.pth"))
 
 # A PNG folder (names sort in image order) and a demonstration file with two cameras.
 png_dir = os.path.join(out, "pngs")
