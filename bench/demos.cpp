@@ -88,7 +88,7 @@ CommandRegistration reg([](CLI::App& app) {
   auto* cmd = app.add_subcommand("demos", "Record expert demonstrations of a task to an HDF5 file (robomimic layout)");
   cmd->add_option("--task", args->task, "task id (see `bench tasks`)")->required();
   cmd->add_option("--episodes", args->episodes, "episodes to run, with seeds S, S+1, ..., S+N-1")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "seed S of the first episode")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed S of the first episode")->check(CLI::NonNegativeNumber)->capture_default_str();
   args->view.addTo(*cmd);
   cmd->add_option("--threads", args->threads,
                   "worker threads, each with its own task and renderer (the file is identical for any count)")

@@ -116,7 +116,7 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("--view", a->view, "full or no-robot")->capture_default_str();
   cmd->add_flag("--mark", a->mark, "draw the red end-effector marker");
   cmd->add_option("--size", a->size, "image size (pixels)")->capture_default_str()->check(CLI::Range(8, 1024));
-  cmd->add_option("--seed", a->seed, "episode seed")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "episode seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--camera", a->camera, "camera (default: the task's first)");
   cmd->add_option("--threads", a->threads, "threads of the forward pass")->capture_default_str();
   cmd->add_option("--out", a->out, "PNG to write (values go to the .csv beside it)")->required();

@@ -65,7 +65,7 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("--steps", o.steps, "total optimizer steps")->capture_default_str();
   cmd->add_option("--batch", o.batch, "samples per step (0: the objective's default)")->capture_default_str();
   cmd->add_option("--size", o.size, "square training image side, pixels")->capture_default_str();
-  cmd->add_option("--seed", o.seed, "seed of weights, sampling and augmentation")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "seed of weights, sampling and augmentation")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--threads", o.threads, "CPU threads (results depend on the count)")->capture_default_str();
   cmd->add_option("--lr", o.lr, "learning rate (0: the objective's default)")->capture_default_str();
   cmd->add_option("--weight-decay", o.weight_decay, "weight decay (< 0: the objective's default)")->capture_default_str();

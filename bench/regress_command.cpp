@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -70,6 +71,8 @@ std::map<RunKey, Count> readBaseline(const std::string& path) {
 }
 
 void run(const RegressArgs& a) {
+  // CLI11's range check lets NaN through (every comparison is false), and z = NaN passed everything.
+  if (!std::isfinite(a.z) || a.z < 0) throw std::invalid_argument("--z must be a finite number >= 0");
   const auto records = readRecords(a.run);
   if (!a.write.empty()) {
     if (std::filesystem::exists(a.write) && !a.force)

@@ -95,7 +95,7 @@ CommandRegistration reg([](CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render every camera of a task after reset(seed) to PNG files");
   cmd->add_option("--task", args->task, "task id, e.g. metaworld/drawer-close (see `bench tasks`)")->required();
   args->view.addTo(*cmd);
-  cmd->add_option("--seed", args->seed, "episode seed passed to reset()")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "episode seed passed to reset()")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_flag("--depth", args->depth, "also write the depth image as 16-bit PNG in millimeters (<stem>_depth.png)");
   cmd->add_flag("--segmentation", args->segmentation,
                 "also write the segmentation, one color per (body, link), background black (<stem>_segmentation.png)");

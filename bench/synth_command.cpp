@@ -75,7 +75,7 @@ CommandRegistration reg([](CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("synth", "Synthetic egocentric clips: a floating hand manipulating objects (docs/clips.md)");
   cmd->add_option("--clips", a->clips, "number of clips (verbs cycle through open, close, push, pick, place, pour, turn, slide)")
       ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "seed of the first clip (clip i uses seed + i)")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "seed of the first clip (clip i uses seed + i)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--frames", a->options.frames, "frames per clip")->capture_default_str()->check(CLI::Range(2, 1000));
   cmd->add_option("--size", a->options.size, "square image side, pixels")->capture_default_str()->check(CLI::Range(8, 1024));
   cmd->add_flag("--draw-hand", a->options.draw_hand, "also store the frames with the hand drawn");

@@ -117,7 +117,7 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("--task", args->task, "task id (see `bench tasks`)")->required();
   cmd->add_option("--policy", args->policy, "policy to run: expert (the task's scripted expert)")->capture_default_str();
   args->view.addTo(*cmd);
-  cmd->add_option("--seed", args->seed, "episode seed passed to reset()")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "episode seed passed to reset()")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--camera", args->camera, "camera to film (default: the task's first observation camera)");
   cmd->add_option("--out", args->out, "output .mp4 file (written to <name>.tmp.mp4, renamed when complete)")->required();
   cmd->footer("One frame after reset and one after each policy step, at 1 / (env step seconds * action repeat) fps,\n"

@@ -311,6 +311,19 @@ RunConfig loadRunConfig(const std::string& path, const std::vector<std::pair<std
     }
     if (!root.IsNull()) {
       if (!root.IsMap()) throw std::invalid_argument("config " + path + ": expected a map of keys to values");
+      // yaml-cpp keeps both entries of a repeated key and the later silently wins: refuse it.
+      std::set<std::string> seen;
+      for (const auto& kv : root) {
+        const std::string key = kv.first.as<std::string>();
+        if (!seen.insert(key).second) throw std::invalid_argument("config " + path + ": key '" + key + "' appears twice");
+        if (kv.second.IsMap()) {
+          std::set<std::string> inner;
+          for (const auto& sub : kv.second)
+            if (!inner.insert(sub.first.as<std::string>()).second)
+              throw std::invalid_argument("config " + path + ": key '" + key + "." + sub.first.as<std::string>() +
+                                          "' appears twice");
+        }
+      }
       for (const auto& kv : root) apply(c, "config " + path, kv.first.as<std::string>(), kv.second);
     }
   }

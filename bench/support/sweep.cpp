@@ -158,6 +158,15 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
     c.trainSteps(infos[t].suite);
     c.maxDemos(infos[t].suite);
   }
+  // Counts above a suite's max_demos are skipped for that suite (the protocol's 50 demos are
+  // RoboSuite's only); a task left with no count at all used to end as "0 runs", exit 0.
+  for (const auto& t : tasks) {
+    const int most = c.maxDemos(infos[t].suite);
+    if (std::none_of(c.demos.begin(), c.demos.end(), [&](int d) { return d <= most; }))
+      throw std::invalid_argument("task " + t + ": every number of demonstrations asked for is above max_demos " +
+                                  std::to_string(most) + " of suite '" + infos[t].suite +
+                                  "': lower --demos or raise max_demos");
+  }
   auto demoCounts = [&](const TaskInfo& info) {
     std::vector<int> v;
     for (int d : c.demos)
@@ -175,6 +184,10 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
   eo.input_size = c.encoder_input_size;
   std::map<std::string, std::unique_ptr<Encoder>> encoders;
   std::unique_ptr<FeatureCache> features;
+  // Every encoder is built (its spec parsed, its checkpoint read) before the first run, so a bad
+  // spec or file fails now rather than after the runs before it.
+  for (const auto& enc : c.encoders)
+    if (enc != kStateEncoder && !encoders[enc]) encoders[enc] = makeEncoder(enc, eo);
 
   for (const auto& task_id : tasks) {
     const TaskInfo& info = infos[task_id];

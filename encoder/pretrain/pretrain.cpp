@@ -758,6 +758,9 @@ PretrainResult pretrain(const PretrainOptions& o, const StepCallback& on_step) {
   if (o.size < 16 || o.size > 1024) throw std::runtime_error("image size must be in 16..1024");
   if (o.threads < 1) throw std::runtime_error("threads must be at least 1");
   if (o.checkpoint_every < 0) throw std::runtime_error("checkpoint interval must be >= 0");
+  // A NaN or infinite --lr (or weight decay) used to fall back to the default silently.
+  if (!std::isfinite(o.lr) || !std::isfinite(o.weight_decay))
+    throw std::runtime_error("lr and weight decay must be finite numbers");
   const ObjectiveDefaults def = objectiveDefaults(o.objective);
   Config c;
   c.objective = o.objective;
@@ -819,10 +822,10 @@ PretrainResult pretrain(const PretrainOptions& o, const StepCallback& on_step) {
       if (!std::isfinite(loss))
         throw std::runtime_error("non-finite loss at step " + std::to_string(step) + " (try a lower --lr)");
       result.losses.push_back(loss);
-      if (o.checkpoint_every > 0 && step % o.checkpoint_every == 0 && step < o.steps) {
+      // Only the resumable state: OUT itself is written once, at the end, so that its existence
+      // means a finished run (an interrupted one is not mistaken for the encoder).
+      if (o.checkpoint_every > 0 && step % o.checkpoint_every == 0 && step < o.steps)
         trainer.save(result.state, step, result.losses);
-        exportBackbone(trainer.net()->backbone, c.size, c.threads, result.checkpoint);
-      }
       if (on_step) on_step(step, o.steps, loss);
     }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -88,6 +88,28 @@ TEST(BenchCli, BadSizeAndCounts) {
   fs::remove_all(dir);
 }
 
+// Values that used to be accepted and then gave a silent wrong result or a late failure.
+TEST(BenchCli, SilentlyWrongValuesAreErrorsUpFront) {
+  const fs::path dir = tempDir("silent");
+  const BenchRun negative = bench("demos --task " + std::string(kTask) + " --episodes 1 --seed -1 --out '" +
+                                  (dir / "d.hdf5").string() + "'");
+  EXPECT_NE(negative.status, 0) << negative.output;  // CLI11's validation status
+  EXPECT_NE(negative.output.find("--seed"), std::string::npos) << negative.output;
+  EXPECT_FAILS_WITH(bench("run --config ci --tasks " + std::string(kTask) + " --set demos=[100] --out '" +
+                          (dir / "r1").string() + "'"),
+                    "max_demos");
+  EXPECT_FAILS_WITH(bench("run --config ci --tasks " + std::string(kTask) + " --encoder state,nosuch:thing --out '" +
+                          (dir / "r2").string() + "'"),
+                    "nosuch:thing");
+  EXPECT_FALSE(fs::exists(dir / "r2" / "records")) << "runs ran before the bad encoder spec was found";
+  const fs::path dup = dir / "dup.yaml";
+  std::ofstream(dup) << "seeds: 2\nlr: 0.001\nseeds: 3\n";
+  EXPECT_FAILS_WITH(bench("run --config '" + dup.string() + "' --encoder state --out '" + (dir / "r3").string() + "'"),
+                    "'seeds' appears twice");
+  EXPECT_FAILS_WITH(bench("regress --z nan --baseline bench/configs/ci_baseline.json '" + dir.string() + "'"), "--z");
+  fs::remove_all(dir);
+}
+
 TEST(BenchCli, MissingRequiredOptionIsAnError) {
   BenchRun run = bench("demos --episodes 1");
   EXPECT_NE(run.status, 0) << run.output;

@@ -193,6 +193,8 @@ TEST_P(Resume, EqualsUninterruptedRun) {
                  if (step == 10) throw std::runtime_error("interrupted");
                }),
                std::runtime_error);
+  EXPECT_TRUE(fs::exists(b.out + ".state"));
+  EXPECT_FALSE(fs::exists(b.out)) << "an interrupted run left its encoder file, as if finished";
   b.resume = true;
   const PretrainResult rb = pretrain(b);
   EXPECT_EQ(rb.start_step, 8);
