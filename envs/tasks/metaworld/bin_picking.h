@@ -18,6 +18,7 @@ class BinPickingTask : public MetaWorldTask {
   Eigen::VectorXd objectState() const override;
 
  private:
+  /// The cube's centre (m, world).
   Eigen::Vector3d cube() const;
   int cube_ = -1, bins_ = -1;
   Eigen::Vector3d goal_;  ///< the goal bin's centre on the table (m, world), Meta-World's (0.12, 0.7, 0)

@@ -19,7 +19,9 @@ class HammerTask : public MetaWorldTask {
   Eigen::VectorXd objectState() const override;
 
  private:
+  /// Centre of the striking face, (0.16, 0.072, 0) in the hammer frame (m, world).
   Eigen::Vector3d face() const;
+  /// Centre of the nail head's front face (m, world).
   Eigen::Vector3d nailHead() const;
   int hammer_ = -1, box_ = -1, nail_link_ = -1;
 };
