@@ -4,6 +4,7 @@
 // channels-last), fp32 or bf16 activations with fp32 accumulation. No libtorch.
 
 #include "encoder/encoder.h"
+#include "encoder/imagenet_normalization.h"
 
 #include <array>
 #include <memory>
@@ -32,7 +33,7 @@ struct FoldedBlock {
 /// the blocks, global average pool, then an optional Linear head (head_weight head_out x
 /// feature_dim, row-major; empty when there is none).
 struct FoldedResNet {
-  std::array<float, 3> mean{0.485f, 0.456f, 0.406f}, std{0.229f, 0.224f, 0.225f};
+  std::array<float, 3> mean = kImageNetMean, std = kImageNetStd;
   FoldedConv stem;
   std::vector<FoldedBlock> blocks;
   int feature_dim = 0;

@@ -6,6 +6,7 @@
 #include "encoder/encoder.h"
 #include "encoder/hash.h"
 #include "encoder/image_io.h"
+#include "encoder/imagenet_normalization.h"
 #include "encoder/onednn_resnet.h"
 #include "encoder/resnet.h"
 
@@ -45,8 +46,6 @@ Backend parseBackend(const std::string& s) {
 
 namespace {
 
-const float kMean[3] = {0.485f, 0.456f, 0.406f};
-const float kStd[3] = {0.229f, 0.224f, 0.225f};
 // Changes whenever the preprocessing code changes meaning.
 const char* kPreprocessing = "rgb-u8;opencv-resize(area-shrink,bilinear-grow);x/255;imagenet-mean-std;v1";
 
@@ -73,8 +72,8 @@ FoldedConv fold(const torch::nn::Conv2d& conv, const torch::nn::BatchNorm2d& bn)
 FoldedResNet fold(ResNet& model, const torch::Tensor& head_w, const torch::Tensor& head_b) {
   FoldedResNet net;
   for (int c = 0; c < 3; ++c) {
-    net.mean[c] = kMean[c];
-    net.std[c] = kStd[c];
+    net.mean[c] = kImageNetMean[c];
+    net.std[c] = kImageNetStd[c];
   }
   net.stem = fold(model->conv1, model->bn1);
   for (auto& layer : model->layers) {
@@ -213,8 +212,8 @@ class ResNetEncoder final : public Encoder {
                           .to(torch::kFloat32)
                           .div(255.0);
     const auto opts = torch::TensorOptions().device(device_).dtype(torch::kFloat32);
-    x = (x - torch::tensor({kMean[0], kMean[1], kMean[2]}, opts).view({1, 3, 1, 1})) /
-        torch::tensor({kStd[0], kStd[1], kStd[2]}, opts).view({1, 3, 1, 1});
+    x = (x - torch::tensor({kImageNetMean[0], kImageNetMean[1], kImageNetMean[2]}, opts).view({1, 3, 1, 1})) /
+        torch::tensor({kImageNetStd[0], kImageNetStd[1], kImageNetStd[2]}, opts).view({1, 3, 1, 1});
     if (opts_.precision == Precision::bf16) {
       x = x.to(torch::kBFloat16).contiguous(torch::MemoryFormat::ChannelsLast);
     } else {

@@ -1,4 +1,4 @@
-# The protocol's numbers (shared/spec/protocol.md): BC head over frozen features, 55k/110k steps,
+# The protocol's numbers (docs/run.md, the run config's defaults): BC head over frozen features, 55k/110k steps,
 # Adam 1e-4, batch 128, 100 evaluation episodes, 4 seeds, 5/10/25 demos (50 for RoboSuite).
 tasks: all
 encoders: [resnet50:random]

@@ -1,5 +1,6 @@
 #include "bench/support/run_config.h"
 
+#include "envs/physics/sim_state.h"
 #include "envs/renderer/view.h"
 
 #include <yaml-cpp/yaml.h>
@@ -200,14 +201,6 @@ void apply(RunConfig& c, const std::string& source, const std::string& key, cons
   }
 }
 
-uint64_t fnv1a(const std::string& s) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : s) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 }  // namespace
 
@@ -294,7 +287,7 @@ std::string RunConfig::settingsHash() const {
   emitBody(e, *this, false);
   e << YAML::EndMap;
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(e.c_str())));
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(e.c_str(), e.size())));
   return hex;
 }
 

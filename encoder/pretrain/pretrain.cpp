@@ -5,6 +5,7 @@
 
 #include "encoder/cpu_threads.h"
 #include "encoder/datasets/clip_dataset.h"
+#include "encoder/imagenet_normalization.h"
 #include "encoder/encoder.h"
 #include "encoder/resnet.h"
 
@@ -28,8 +29,6 @@ namespace nn = torch::nn;
 namespace F = torch::nn::functional;
 
 const char* kObjectiveNames[] = {"motion", "action", "mocov2", "vicreg", "vip", "r3m"};
-const float kMean[3] = {0.485f, 0.456f, 0.406f};
-const float kStd[3] = {0.229f, 0.224f, 0.225f};
 
 // First line of a libtorch error (they carry a C++ backtrace).
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
@@ -157,8 +156,8 @@ Data loadData(const std::string& dir, Objective objective, bool mark, int size) 
 
 // uint8 N x 3 x S x S -> normalized float.
 torch::Tensor normalize(const torch::Tensor& u8) {
-  const torch::Tensor mean = torch::tensor({kMean[0], kMean[1], kMean[2]}).view({1, 3, 1, 1});
-  const torch::Tensor std = torch::tensor({kStd[0], kStd[1], kStd[2]}).view({1, 3, 1, 1});
+  const torch::Tensor mean = torch::tensor({kImageNetMean[0], kImageNetMean[1], kImageNetMean[2]}).view({1, 3, 1, 1});
+  const torch::Tensor std = torch::tensor({kImageNetStd[0], kImageNetStd[1], kImageNetStd[2]}).view({1, 3, 1, 1});
   return (u8.to(torch::kFloat32).div(255.0) - mean) / std;
 }
 
@@ -254,8 +253,8 @@ torch::Tensor augment(const torch::Tensor& x, const AugSpec& spec, std::mt19937_
 }
 
 torch::Tensor normalizeFloat(const torch::Tensor& x01) {
-  const torch::Tensor mean = torch::tensor({kMean[0], kMean[1], kMean[2]}).view({1, 3, 1, 1});
-  const torch::Tensor std = torch::tensor({kStd[0], kStd[1], kStd[2]}).view({1, 3, 1, 1});
+  const torch::Tensor mean = torch::tensor({kImageNetMean[0], kImageNetMean[1], kImageNetMean[2]}).view({1, 3, 1, 1});
+  const torch::Tensor std = torch::tensor({kImageNetStd[0], kImageNetStd[1], kImageNetStd[2]}).view({1, 3, 1, 1});
   return (x01 - mean) / std;
 }
 

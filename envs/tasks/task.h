@@ -18,7 +18,7 @@
 
 namespace mb {
 
-/// Fixed facts of a task (from shared/spec/tasks.md).
+/// Fixed facts of a task (each suite's reference facts are in docs/: validity.md, metaworld.md, kitchen.md).
 struct TaskInfo {
   std::string id;                    ///< "suite/name"
   std::string suite;                 ///< metaworld, robosuite or kitchen
