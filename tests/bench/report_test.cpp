@@ -200,6 +200,31 @@ TEST_F(Report, SeparationVerdictWarningsProfilesAndGap) {
     EXPECT_EQ(read(out / f), read(dir_ / "again" / f)) << f;
 }
 
+// Text from records and flags never reaches gnuplot, a shell or HTML unquoted: an encoder named to
+// break out of a gnuplot string and an --out with a quote in it make plots, not commands.
+TEST_F(Report, HostileNamesAreQuotedEverywhere) {
+  const fs::path pwned = dir_ / "PWNED";
+  const std::string hostile = "x' . system('touch " + pwned.string() + "') . '<script>alert(1)</script>";
+  const fs::path run = dir_ / "hostile";
+  for (const std::string task : {"metaworld/a", "kitchen/c"}) {
+    runs(run, hostile, task, 5, {5, 6});
+    runs(run, "state", task, 5, {10, 9});
+  }
+  auto shellQuoted = [](const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\"'\"'") : std::string(1, c);
+    return q + "'";
+  };
+  const fs::path out = dir_ / "out'q";
+  const mb::testing::BenchRun r =
+      mb::testing::runBench("report " + shellQuoted(run.string()) + " --bootstrap 200 --out " + shellQuoted(out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(fs::exists(pwned)) << "a record's encoder name ran a command";
+  const std::string index = read(out / "index.html");
+  EXPECT_FALSE(has(index, "<script>")) << "a record's text reached index.html unescaped";
+  EXPECT_TRUE(has(index, "&lt;script&gt;"));
+}
+
 TEST_F(Report, VerdictCannotSeparateAndSaysWhatIsMissing) {
   // motion and vip overlap: 5/6 against 6/5 successes of 10 on every task.
   const fs::path close = dir_ / "close";
