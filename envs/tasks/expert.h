@@ -40,6 +40,17 @@ inline double funnelHeight(double lateral, double hover, double aligned, double 
   return hover * smoothstep(aligned, funnel, lateral);
 }
 
+/// A target on the line through `goal` along the unit direction `in` (the way the tool moves into
+/// the goal): `standoff` (m) back from the goal while `tool` is off that line (its distance to the
+/// line at least `funnel`, m), sliding into the goal as that distance falls to `aligned` (m).
+/// Aligning and moving in blend into one continuous move (funnelHeight along any direction).
+inline Eigen::Vector3d approachPoint(const Eigen::Vector3d& tool, const Eigen::Vector3d& goal,
+                                     const Eigen::Vector3d& in, double standoff, double aligned, double funnel) {
+  const Eigen::Vector3d rel = tool - goal;
+  const double lateral = (rel - rel.dot(in) * in).norm();
+  return goal - funnelHeight(lateral, standoff, aligned, funnel) * in;
+}
+
 /// Whether `hand` is within `xy` (m) of `point` horizontally.
 inline bool aboveWithin(const Eigen::Vector3d& hand, const Eigen::Vector3d& point, double xy) {
   return (hand.head<2>() - point.head<2>()).norm() <= xy;

@@ -315,11 +315,17 @@ TEST(Assets, ObjectNamesAndJoints) {
   auto burners = load("objects/kitchen_burners.urdf");
   expectLimits(*burners, {{"knob1_joint", -1.57, 0, 0}, {"knob2_joint", -1.57, 0, 0},
                           {"knob3_joint", -1.57, 0, 0}, {"knob4_joint", -1.57, 0, 0}});
-  // knob1 bottom left, knob4 top right, as seen from the robot (-y)
+  // As in the original: knob1 lower right, knob2 lower left, knob3 upper right, knob4 upper left,
+  // as seen from the robot (-y, so right is +x)
   const Eigen::Vector3d k1 = modelZeroPose(*burners, "knob1").translation();
+  const Eigen::Vector3d k2 = modelZeroPose(*burners, "knob2").translation();
+  const Eigen::Vector3d k3 = modelZeroPose(*burners, "knob3").translation();
   const Eigen::Vector3d k4 = modelZeroPose(*burners, "knob4").translation();
-  EXPECT_LT(k1.x(), k4.x());
-  EXPECT_LT(k1.z(), k4.z());
+  EXPECT_GT(k1.x(), k2.x());
+  EXPECT_NEAR(k1.z(), k2.z(), 1e-9);
+  EXPECT_NEAR(k1.x(), k3.x(), 1e-9);
+  EXPECT_GT(k3.z(), k1.z());
+  EXPECT_GT(k3.x(), k4.x());
 
   expectLimits(*load("objects/kitchen_light.urdf"), {{"light_joint", -0.7, 0, 0}});
   auto slide = load("objects/kitchen_slide_cabinet.urdf");
@@ -477,7 +483,8 @@ double restingHeight(const std::string& support, const std::string& object, cons
 TEST(Assets, CubeAndKettleRestOnTheirSupports) {
   EXPECT_NEAR(restingHeight("objects/table_robosuite.urdf", "objects/cube.urdf", {0.1, -0.1, 0.05}), 0.021, 0.002);
   EXPECT_NEAR(restingHeight("objects/table_metaworld.urdf", "objects/cube.urdf", {0.0, 0.2, 0.05}), 0.021, 0.002);
-  EXPECT_NEAR(restingHeight("objects/kitchen_counter.urdf", "objects/kitchen_kettle.urdf", {0.0, 0.35, 0.02}), 0.0,
+  // On the stove's top (z 1.618 in its frame), at burner 2's place.
+  EXPECT_NEAR(restingHeight("objects/kitchen_burners.urdf", "objects/kitchen_kettle.urdf", {-0.169, -0.40, 1.64}), 1.618,
               0.003);
 }
 

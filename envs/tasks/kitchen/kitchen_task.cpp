@@ -2,7 +2,9 @@
 
 #include "envs/physics/asset_path.h"
 #include "envs/tasks/expert.h"
+#include "envs/tasks/kitchen/kitchen_scene.h"
 #include "envs/tasks/parts.h"
+#include "envs/tasks/predicates.h"
 #include "envs/tasks/samplers.h"
 
 #include <algorithm>
@@ -12,7 +14,7 @@ namespace mb {
 namespace {
 
 // Franka Kitchen's cameras relative to the robot base (world axes; docs/kitchen.md): left_cap2
-// looks at the original's knob1, right_cap2 at the original's microwave body origin.
+// looks at knob1's body, right_cap2 at the microwave body's origin, as in the original.
 Camera kitchenCamera(const std::string& name) {
   Camera c;
   c.name = name;
@@ -29,29 +31,23 @@ Camera kitchenCamera(const std::string& name) {
 
 }  // namespace
 
-KitchenTask::KitchenTask(const std::string& id, int horizon, const std::vector<std::string>& cameras) {
+KitchenTask::KitchenTask(const std::string& id, const std::string& camera, const std::string& body,
+                         const std::string& link, double goal) {
   info_.id = id;
   info_.suite = "kitchen";
   info_.robot = "panda";
-  info_.horizon = horizon;
+  info_.horizon = 50;
   info_.action_repeat = 1;
   info_.action_dim = 9;
   info_.success_steps = 5;
   info_.env_step_seconds = 0.08;
-  // 5: joint velocity actions, Franka Kitchen's cameras and start perturbation, the grasp-and-swing
-  // expert, the handle-to-tcp state (docs/kitchen.md).
-  info_.revision = 5;
-  info_.cameras = cameras;
+  // 6: the shared kitchen at the original's layout, the original's success rule over every
+  // articulation (docs/kitchen.md).
+  info_.revision = 6;
+  info_.cameras = {camera};
   auto scene = std::make_shared<Scene>();
   scene->timestep = 0.008;
-  // The kitchen before the robot (base at the world origin, facing +y); see docs/choices.md.
-  addAssetBody(*scene, "counter", "objects/kitchen_counter.urdf", poseXYZYaw(0, 0.15, 0), true);
-  addAssetBody(*scene, "burners", "objects/kitchen_burners.urdf", poseXYZYaw(-0.02, 0.25, 0), true);
-  addAssetBody(*scene, "light", "objects/kitchen_light.urdf", poseXYZYaw(-0.33, 0.62, 0.27), true);
-  addAssetBody(*scene, "slide_cabinet", "objects/kitchen_slide_cabinet.urdf", poseXYZYaw(0.47, 0.50, 0.55), true);
-  addAssetBody(*scene, "hinge_cabinet", "objects/kitchen_hinge_cabinet.urdf", poseXYZYaw(-0.45, 0.50, 0.55), true);
-  addAssetBody(*scene, "microwave", "objects/kitchen_microwave.urdf", poseXYZYaw(-0.6, 0.32, 0, 0.45), true);
-  addAssetBody(*scene, "kettle", "objects/kitchen_kettle.urdf", poseXYZYaw(0.13, 0.5, 0.03), false);
+  addKitchen(*scene);
   RobotConfig rc;
   rc.name = "panda";
   rc.urdf = assetPath("robots/panda.urdf");
@@ -76,6 +72,10 @@ KitchenTask::KitchenTask(const std::string& id, int horizon, const std::vector<s
     for (size_t l = 1; l < m.links.size(); ++l)
       if (m.links[l].movable()) joints_.push_back({int(b), int(l), m.links[l].lower, m.links[l].upper});
   }
+  interest_ = joint(body, link);
+  goal_ = goal;
+  kettle_ = scene_->bodyIndex("kettle");
+  kettle_start_ = world_->linkPose(kettle_, 0);
 }
 
 KitchenTask::Joint KitchenTask::joint(const std::string& body, const std::string& link) const {
@@ -110,9 +110,28 @@ Eigen::VectorXd KitchenTask::proprio() const {
 }
 
 Eigen::VectorXd KitchenTask::objectState() const {
-  Eigen::VectorXd s(joints_.size());
+  Eigen::VectorXd s(joints_.size() + 3);
   for (size_t i = 0; i < joints_.size(); ++i) s[i] = joints_[i].value(*world_);
+  s.tail<3>() = point() - tcp().translation();
   return s;
+}
+
+bool KitchenTask::successPredicate() const {
+  for (const Joint& j : joints_) {
+    const bool mine = j.body == interest_.body && j.link == interest_.link;
+    if (!jointNearGoal(j.value(*world_), mine ? goal_ : 0.0, j.lower, j.upper, 0.15)) return false;
+  }
+  const Eigen::Isometry3d k = world_->linkPose(kettle_, 0);
+  const Eigen::Vector3d moved = k.translation() - kettle_start_.translation();
+  const double turned = Eigen::AngleAxisd(kettle_start_.linear().transpose() * k.linear()).angle();
+  return moved.cwiseAbs().maxCoeff() < 0.45 && turned < 0.942;
+}
+
+Eigen::Isometry3d KitchenTask::jointFrame(const Joint& j, double q) const {
+  const LinkModel& l = scene_->bodies[j.body].model->links[j.link];
+  const Eigen::Isometry3d frame = world_->linkPose(j.body, l.parent) * l.parent_to_joint;
+  if (l.joint == JointType::Prismatic) return frame * Eigen::Translation3d(q * l.axis);
+  return frame * Eigen::AngleAxisd(q, l.axis);
 }
 
 std::vector<Eigen::Vector3d> KitchenTask::markerPoints() const { return {tcp().translation()}; }

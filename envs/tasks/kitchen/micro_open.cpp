@@ -1,7 +1,6 @@
 #include "envs/tasks/kitchen/micro_open.h"
 
 #include "envs/tasks/expert.h"
-#include "envs/tasks/predicates.h"
 #include "envs/tasks/registry.h"
 
 #include <algorithm>
@@ -12,63 +11,48 @@ namespace {
 const TaskRegistration kRegistration("kitchen/micro-open", [] { return std::make_unique<MicroOpenTask>(); });
 }  // namespace
 
-MicroOpenTask::MicroOpenTask() : KitchenTask("kitchen/micro-open", 50, {"left_cap2"}) {
-  door_ = joint("microwave", "micro_door");
-  const int handle = scene_->bodies[door_.body].model->linkIndex("micro_handle");
-  handle_in_door_ =
-      (world_->linkPose(door_.body, door_.link).inverse() * world_->linkPose(door_.body, handle)).translation();
+MicroOpenTask::MicroOpenTask() : KitchenTask("kitchen/micro-open", "left_cap2", "microwave", "micro_door", -1.25) {
+  const int handle = scene_->bodies[interest_.body].model->linkIndex("micro_handle");
+  handle_in_door_ = (world_->linkPose(interest_.body, interest_.link).inverse() *
+                     world_->linkPose(interest_.body, handle)).translation();
 }
 
-void MicroOpenTask::resetTask(std::mt19937_64& rng) { resetRobot(rng); }
-
-bool MicroOpenTask::successPredicate() const {
-  return jointNearGoal(door_.value(*world_), kGoal, door_.lower, door_.upper, 0.15);
+Eigen::Vector3d MicroOpenTask::point() const {
+  return jointFrame(interest_, interest_.value(*world_)) * handle_in_door_ + kHookUp * Eigen::Vector3d::UnitZ();
 }
 
-Eigen::VectorXd MicroOpenTask::objectState() const {
-  const Eigen::VectorXd joints = KitchenTask::objectState();
-  Eigen::VectorXd s(joints.size() + 3);
-  s << joints, handleGrasp(door_.value(*world_)).translation() - tcp().translation();
-  return s;
-}
-
-Eigen::Isometry3d MicroOpenTask::handleGrasp(double angle) const {
-  // The door link frame at `angle`: its parent-frame pose rotated about the hinge axis.
-  const BodyModel& m = *scene_->bodies[door_.body].model;
-  const LinkModel& l = m.links[door_.link];
-  const Eigen::Isometry3d parent = world_->linkPose(door_.body, l.parent);
-  const Eigen::Isometry3d door = parent * l.parent_to_joint * Eigen::AngleAxisd(angle, l.axis);
-  const Eigen::Vector3d out = door.linear() * Eigen::Vector3d(0, -1, 0);    // away from the door, towards the robot
-  const Eigen::Vector3d along = door.linear() * Eigen::Vector3d(1, 0, 0);   // across the door, horizontal
+Eigen::Isometry3d MicroOpenTask::hook(double angle) const {
+  const Eigen::Isometry3d door = jointFrame(interest_, angle);
+  const Eigen::Vector3d out = door.linear() * Eigen::Vector3d(0, -1, 0);    // the door's normal, towards the robot
+  const Eigen::Vector3d along = door.linear() * Eigen::Vector3d(1, 0, 0);   // along the door, hinge to free edge
   Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
-  g.linear().col(2) = -std::cos(kPitch) * out - std::sin(kPitch) * Eigen::Vector3d::UnitZ();  // approach
-  g.linear().col(1) = -along;                                   // fingers close across the vertical bar
-  g.linear().col(0) = -along.cross(g.linear().col(2));
-  g.translation() = door * handle_in_door_;
+  // The hook's axis: towards the hinge, kPitch below horizontal.
+  g.linear().col(2) = -std::cos(kPitch) * along - std::sin(kPitch) * Eigen::Vector3d::UnitZ();
+  g.linear().col(0) = out;
+  g.linear().col(1) = g.linear().col(2).cross(out);
+  g.translation() = door * handle_in_door_ + kHookUp * Eigen::Vector3d::UnitZ() - kBehind * out;
   return g;
 }
 
 Eigen::VectorXd MicroOpenTask::ikSeed() {
   Eigen::VectorXd q(7);
-  q << 1.00, 0.54, 0.75, -2.13, -1.30, 1.58, 0.29;
+  q << 0.986, 0.949, 0.111, -1.788, -0.453, 3.500, -0.653;
   return q;
 }
 
 Eigen::VectorXd MicroOpenTask::expertAction() {
-  const double angle = door_.value(*world_);
-  const Eigen::Isometry3d grasp = handleGrasp(angle);
-  const Eigen::Vector3d rel = tcp().translation() - grasp.translation();
-  const double opening = robot_->gripperOpening(*world_);
-  // Closed on the bar: swing the handle along the door's arc, kLead ahead of the door.
-  if (holding(opening, kHandleWidth, 0.015, rel.norm(), 0.05))
-    return expertMove(handleGrasp(std::max(angle - kLead, kSwingEnd)), kFingersClose, ikSeed(), kGain);
-  // Approach: a point on the approach line through the handle that slides from kStandoff out
-  // into the handle as the tcp comes onto the line; close once within kCloseMargin of the handle.
-  const Eigen::Vector3d in = grasp.linear().col(2);
-  const double lateral = (rel - rel.dot(in) * in).norm();
-  Eigen::Isometry3d target = grasp;
-  target.translation() -= funnelHeight(lateral, kStandoff, 0.01, 0.04) * in;
-  return expertMove(target, rel.norm() < kCloseMargin ? kFingersClose : kFingersOpen, ikSeed(), kGain);
+  const double angle = interest_.value(*world_);
+  const Eigen::Isometry3d now = hook(angle);
+  const Eigen::Vector3d hand = tcp().translation();
+  // Slide in behind the bar along the hook's axis, coming from the door's free edge; once there,
+  // the target point moves on to the hook point of the door turned kLead further and kDeep along
+  // the hook's axis, fading in over the last 2 cm (the orientation stays the current hook's).
+  const double pull = 1 - smoothstep(0.01, 0.03, (hand - now.translation()).norm());
+  Eigen::Isometry3d target = now;
+  target.translation() = approachPoint(hand, now.translation(), now.linear().col(2), kStandoff, 0.005, 0.03) +
+                         hook(std::max(angle - pull * kLead, kSwingEnd)).translation() - now.translation() +
+                         pull * kDeep * now.linear().col(2);
+  return expertMove(target, kFingersClose, ikSeed(), kGain);
 }
 
 }  // namespace mb

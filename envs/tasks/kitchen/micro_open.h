@@ -1,7 +1,7 @@
 #pragma once
-// kitchen/micro-open: open the microwave door. Success: the door joint within 15 % of its range
-// of the goal angle. The expert grasps the handle once and swings it along the door's arc
-// (docs/kitchen.md).
+// kitchen/micro-open: open the microwave door (goal -1.25 rad, RoboHive v0.0.5's
+// kitchen_micro_open-v3), seen from left_cap2. The expert hooks its closed fingers behind the
+// handle bar and pulls the door open along its arc (docs/kitchen.md).
 
 #include "envs/tasks/kitchen/kitchen_task.h"
 
@@ -13,29 +13,31 @@ class MicroOpenTask : public KitchenTask {
   Eigen::VectorXd expertAction() override;
 
  protected:
-  void resetTask(std::mt19937_64& rng) override;
-  bool successPredicate() const override;
-  /// Every kitchen joint (KitchenTask), then the handle bar's centre minus the tcp (m, world frame).
-  Eigen::VectorXd objectState() const override;
+  /// The handle bar's point kHookUp above its centre (m, world frame).
+  Eigen::Vector3d point() const override;
 
  private:
-  /// Grasp pose of the handle for door angle `angle` (rad), world frame: the tcp at the bar's
-  /// centre, approaching into the door kPitch below horizontal, fingers closing across the bar.
-  Eigen::Isometry3d handleGrasp(double angle) const;
-  /// The fixed start of the expert's inverse kinematics (rad): one solution of the grasp.
+  /// The hook pose for door angle `angle` (rad), world frame: the tcp kBehind behind the bar
+  /// (between bar and door), kHookUp above the bar's centre, pointing along the door towards the
+  /// hinge and kPitch below horizontal, the closed fingers stacked across the door's normal.
+  Eigen::Isometry3d hook(double angle) const;
+  /// The fixed start of the expert's inverse kinematics (rad): one solution of the hook.
   static Eigen::VectorXd ikSeed();
 
-  Joint door_;
   Eigen::Vector3d handle_in_door_;  ///< the bar's centre in the door link frame (m)
 
-  static constexpr double kGoal = -1.25;         ///< rad, RoboHive v0.0.5's kitchen_micro_open-v3 goal
-  static constexpr double kSwingEnd = -1.1;      ///< rad where the swing stops: inside the success band, within reach
-  static constexpr double kLead = 0.18;          ///< rad the swing's target pose leads the door
-  static constexpr double kPitch = 0.5;          ///< rad the approach points below horizontal
-  static constexpr double kStandoff = 0.08;      ///< m out from the handle while the tcp is off the approach line
-  static constexpr double kCloseMargin = 0.04;   ///< m from the handle where the fingers close
-  static constexpr double kHandleWidth = 0.02;   ///< m, the bar's width between the pads
-  static constexpr double kGain = 0.7;           ///< gain on the joint step (expertMove)
+  /// The pull's last target (rad): inside the success band, within reach.
+  static constexpr double kSwingEnd = -1.1;
+  static constexpr double kLead = 0.3;           ///< rad the pull's target leads the door
+  static constexpr double kPitch = 0.8;          ///< rad the hook points below horizontal
+  static constexpr double kHookUp = 0.05;        ///< m above the bar's centre where the fingers hook it
+  /// How far (m) the pull's target reaches past the hook along its axis, so the bar stays on the fingers.
+  static constexpr double kDeep = 0.015;
+  /// From the bar's axis to the tcp (m): bar 0.012 + half a finger's width 0.01 + 0.003.
+  static constexpr double kBehind = 0.025;
+  /// How far back (m) along the hook's axis the target stays while the tcp is off the line into the hook.
+  static constexpr double kStandoff = 0.07;
+  static constexpr double kGain = 1.0;           ///< gain on the joint step (expertMove)
 };
 
 }  // namespace mb
