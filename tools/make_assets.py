@@ -950,9 +950,9 @@ The drawer box is open at the top: inner 0.158 (x) x 0.173 (y), walls 0.08 high.
 # Franka Kitchen pieces. Each is authored in its own frame; envs/tasks/kitchen/kitchen_scene.cpp
 # places them so that hinges, handles and knobs fall where the original scene (RoboHive v0.0.5's
 # franka_kitchen.xml) has them, measured relative to the robot base (docs/kitchen.md). The
-# original's dynamics are used except the knobs' (damping 0.1, friction 0.05 against the original's 2 and
-# armature 0.001: docs/kitchen.md); light switch damping 2, friction 1; slide and
-# hinge doors and the microwave door damping 2, friction 2 (MuJoCo's frictionloss).
+# original's dynamics are used except the knobs' and the light switch's damping (0.1 against the
+# original's 2, and a knob friction of 0.05 the original lacks: docs/kitchen.md); light switch
+# friction 1; slide and hinge doors and the microwave door damping 2, friction 2 (MuJoCo's frictionloss).
 
 def kitchen_handle(robot, name, length, standoff, mat):
     """A vertical handle bar (radius 0.012, `length` long) at the link origin on two standoffs that
@@ -1147,7 +1147,7 @@ def make_light():
                                            sphere(tip.dims[0], tip.xyz, mat=purple)],
                     [lever, tip]))
     robot.joint(Joint("light_joint", "revolute", "light_base", "light_switch", (0, 0, 0), (0, 0, yaw0), axis=(0, 0, 1),
-                      lower=-0.7, upper=0.0, effort=5.0, velocity=3.0, damping=2.0, friction=1.0))
+                      lower=-0.7, upper=0.0, effort=5.0, velocity=3.0, damping=0.1, friction=1.0))
     robot.comment = """\
 Franka-Kitchen-style light switch: a lever on the hood's face, as the original's.
 Frame: origin on the lever's vertical hinge axis, 0.016 behind the face it is mounted on (the plate
@@ -1156,7 +1156,7 @@ Links: light_base (root, fixed: the plate), light_switch on revolute light_joint
   origin, its frame turned %s rad about z: a lever 0.0815 long pointing along (0.393, -0.920, 0)
   at q = 0 with a ball (radius 0.014) at its tip; only its outer part (0.03 .. 0.0815 from the
   axis) collides. Range -0.7 .. 0: 0 = off, on = negative: the tip swings towards -x (the robot's
-  left); at -0.7 it is at (-0.024, -0.078). Damping 2 N m s/rad, friction 1 N m.""" % num(yaw0)
+  left); at -0.7 it is at (-0.024, -0.078). Damping 0.1 N m s/rad, friction 1 N m.""" % num(yaw0)
     return robot
 
 

@@ -8,7 +8,7 @@
     origin, its frame turned 0.404 rad about z: a lever 0.0815 long pointing along (0.393, -0.920, 0)
     at q = 0 with a ball (radius 0.014) at its tip; only its outer part (0.03 .. 0.0815 from the
     axis) collides. Range -0.7 .. 0: 0 = off, on = negative: the tip swings towards -x (the robot's
-    left); at -0.7 it is at (-0.024, -0.078). Damping 2 N m s/rad, friction 1 N m.
+    left); at -0.7 it is at (-0.024, -0.078). Damping 0.1 N m s/rad, friction 1 N m.
 -->
 <robot name="kitchen_light">
   <material name="switch_plate"><color rgba="0.95 0.95 0.9 1"/></material>
@@ -65,6 +65,6 @@
     <origin xyz="0 0 0" rpy="0 0 0.404"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.7" upper="0" effort="5" velocity="3"/>
-    <dynamics damping="2" friction="1"/>
+    <dynamics damping="0.1" friction="1"/>
   </joint>
 </robot>

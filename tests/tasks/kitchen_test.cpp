@@ -233,9 +233,10 @@ TEST_P(KitchenCamera, ArmDoesNotHideThePartOfInterest) {
     for (int t = 0; t < task->maxPolicySteps(); ++t) {
       const int shown = bodyPixels(task->renderer().segmentation(task->world(), cam, full), body, link).first;
       const int all = bodyPixels(task->renderer().segmentation(task->world(), cam, hidden), body, link).first;
-      EXPECT_GT(all, 0) << "seed " << seed << " step " << t << ": the part is out of view";
       ++steps;
-      mostly_visible += shown >= 0.8 * all;
+      // Counted when the part is in view (the floating gripper of the no-robot view may cover it
+      // while it works there) and the arm hides less than a fifth of it.
+      mostly_visible += all > 0 && shown >= 0.8 * all;
       const StepResult r = task->step(task->expertAction());
       if (r.terminated || r.truncated) break;
     }
