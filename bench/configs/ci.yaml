@@ -1,7 +1,8 @@
-# A couple of minutes: the privileged-state policy and ResNet-18 (random) at 48 px on the three
-# first tasks, 5 demos (recorded with DART-style noise 0.1), 2 seeds, 10 evaluation episodes. The committed baseline is
-# bench/configs/ci_baseline.json (bench regress).
-tasks: metaworld/drawer-close,robosuite/panda-lift,kitchen/micro-open
+# The CI regression sweep: the privileged-state policy and ResNet-18 (random) at 48 px on every
+# registered task, 5 demos (recorded with DART-style noise 0.1), 2 seeds, 10 evaluation episodes.
+# The committed baseline is bench/configs/ci_baseline.json (bench regress; regenerated as
+# docs/run.md says); runs of tasks added since are named by regress and not yet checked.
+tasks: all
 encoders: [state, resnet18:random]
 demos: [5]
 seeds: 2
