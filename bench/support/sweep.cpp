@@ -100,9 +100,27 @@ std::string ensureDemos(const RunConfig& c, const std::string& cache, const Task
   const std::string path = (fs::path(cache) / "demos" / name).string();
   if (fs::exists(path)) {
     DemoReader check(path);  // throws naming the file when damaged
-    if (check.numEpisodes() == count) return path;
-    throw std::runtime_error("demo cache " + path + " has " + std::to_string(check.numEpisodes()) + " demos, expected " +
-                             std::to_string(count) + "; delete it");
+    if (check.numEpisodes() != count)
+      throw std::runtime_error("demo cache " + path + " has " + std::to_string(check.numEpisodes()) + " demos, expected " +
+                               std::to_string(count) + "; delete it");
+    // The name says what the file should hold; a file copied or renamed into it would be used as
+    // if it did, so the task, view, marker and image size are checked against the file's own.
+    const DemoFileInfo& held = check.info();
+    std::string mismatch;
+    if (held.env != info.id) mismatch = "task " + held.env;
+    else if (held.view != c.view || held.marker != c.mark) mismatch = "view " + held.view + (held.marker ? " with marker" : "");
+    else if (!info.cameras.empty()) {
+      const std::vector<cv::Mat> first = check.images(0, info.cameras[0]);
+      if (first.empty() || first[0].rows != c.image_size || first[0].cols != c.image_size)
+        mismatch = "images of " + (first.empty() ? std::string("no") : std::to_string(first[0].cols) + " x " +
+                                                                          std::to_string(first[0].rows)) +
+                   " pixels";
+    }
+    if (!mismatch.empty())
+      throw std::runtime_error("demo cache " + path + " holds " + mismatch + ", not what its name says (" + info.id +
+                               ", " + c.view + (c.mark ? " with marker" : "") + ", " + std::to_string(c.image_size) +
+                               " px); delete it");
+    return path;
   }
   DemoWriter writer(path, demoFileInfo(info, render));
   ParallelOptions parallel;

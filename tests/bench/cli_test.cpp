@@ -110,6 +110,28 @@ TEST(BenchCli, SilentlyWrongValuesAreErrorsUpFront) {
   fs::remove_all(dir);
 }
 
+// A demonstration cache file whose content is not what its name says (here: 48 px images under a
+// 64 px name) is an error naming it, not demonstrations of the wrong size.
+TEST(BenchCli, DemoCacheOfAnotherImageSizeIsRefused) {
+  const fs::path dir = tempDir("cache");
+  const std::string common = "run --config ci --tasks " + std::string(kTask) +
+                             " --encoder state --set seeds=1 --set eval_episodes=1 --set train_steps=1 --cache '" +
+                             (dir / "cache").string() + "'";
+  const BenchRun first = bench(common + " --out '" + (dir / "r48").string() + "'");
+  ASSERT_EQ(first.status, 0) << first.output;
+  std::vector<fs::path> made;
+  for (const auto& e : fs::directory_iterator(dir / "cache" / "demos")) made.push_back(e.path());
+  ASSERT_EQ(made.size(), 1u);
+  std::string name = made[0].filename().string();
+  const size_t at = name.find("_48_");
+  ASSERT_NE(at, std::string::npos) << name;
+  name.replace(at, 4, "_64_");
+  fs::copy_file(made[0], dir / "cache" / "demos" / name);
+  EXPECT_FAILS_WITH(bench(common + " --set image_size=64 --set encoder_input_size=64 --out '" + (dir / "r64").string() + "'"),
+                    "48 x 48 pixels");
+  fs::remove_all(dir);
+}
+
 TEST(BenchCli, MissingRequiredOptionIsAnError) {
   BenchRun run = bench("demos --episodes 1");
   EXPECT_NE(run.status, 0) << run.output;
