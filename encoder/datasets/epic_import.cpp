@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -125,6 +126,7 @@ int importEpicKitchens(const EpicImportOptions& o) {
 
   std::vector<Segment> segments;
   std::map<int, std::string> classes;
+  std::map<std::string, int> first_line;  // narration id -> CSV line it first appeared on
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> f = splitCsvLine(line);
@@ -144,6 +146,19 @@ int importEpicKitchens(const EpicImportOptions& o) {
       throw std::runtime_error(where + ": start_frame, stop_frame and verb_class must be integers");
     }
     if (s.start < 1 || s.stop < s.start) throw std::runtime_error(where + ": bad frame range " + f[c_start] + ".." + f[c_stop]);
+    if (s.verb_class < 0) throw std::runtime_error(where + ": verb_class " + f[c_class] + " is negative");
+    // The narration id names the clip's files: a path ("../x", "/tmp/x") or a repeated id would
+    // write outside the dataset or over another clip.
+    const bool plain = !s.narration_id.empty() && s.narration_id != "." && s.narration_id != ".." &&
+                       std::all_of(s.narration_id.begin(), s.narration_id.end(), [](unsigned char ch) {
+                         return std::isalnum(ch) || ch == '_' || ch == '-' || ch == '.';
+                       });
+    if (!plain)
+      throw std::runtime_error(where + ": narration_id '" + s.narration_id +
+                               "' is not a plain name (letters, digits, '_', '-', '.')");
+    if (auto [it, fresh] = first_line.emplace(s.narration_id, number); !fresh)
+      throw std::runtime_error(where + ": narration_id '" + s.narration_id + "' repeats line " +
+                               std::to_string(it->second));
     if (o.verbs.empty()) {
       auto [it, inserted] = classes.emplace(s.verb_class, s.verb);
       if (!inserted && it->second != s.verb)

@@ -132,6 +132,37 @@ TEST_F(EpicFixture, UnknownVerbNamesTheCsvLine) {
   EXPECT_NE(e.find("unknown verb 'take'"), std::string::npos) << e;
 }
 
+// Rows that would write outside the dataset, over another clip, or index a verb table with a
+// negative class are errors naming the CSV line.
+TEST_F(EpicFixture, HostileRowsNameTheCsvLine) {
+  const std::string header = [&] {
+    std::ifstream in(root_ / "train.csv");
+    std::string h;
+    std::getline(in, h);
+    return h;
+  }();
+  auto withSecondRow = [&](const std::string& row) {
+    std::ofstream csv(root_ / "train.csv");
+    csv << header << "\n"
+        << "P01_01_0,P01,P01_01,00:00:01.00,00:00:01.00,00:00:02.00,1,6,open drawer,open,3,drawer,8,\"['drawer']\",[8]\n"
+        << row << "\n";
+  };
+  const std::string tail = ",P01,P01_01,00:00:02.00,00:00:02.00,00:00:03.00,7,12,take cup,take,0,cup,13,\"['cup']\",[13]";
+  for (const std::string id : {"../../x", "/tmp/x", ".."}) {
+    withSecondRow(id + tail);
+    const std::string e = errorOf(options());
+    EXPECT_NE(e.find("train.csv:3"), std::string::npos) << e;
+    EXPECT_NE(e.find("not a plain name"), std::string::npos) << e;
+  }
+  withSecondRow("P01_01_0" + tail);
+  std::string e = errorOf(options());
+  EXPECT_NE(e.find("repeats line 2"), std::string::npos) << e;
+  withSecondRow("P01_01_1,P01,P01_01,00:00:02.00,00:00:02.00,00:00:03.00,7,12,take cup,take,-4,cup,13,\"['cup']\",[13]");
+  e = errorOf(options());
+  EXPECT_NE(e.find("verb_class -4 is negative"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(root_ / "out" / "dataset.json")) << "a dataset was written from a bad CSV";
+}
+
 TEST_F(EpicFixture, MissingColumnIsAnError) {
   std::ofstream(root_ / "train.csv") << "narration_id,participant_id,video_id\nP01_01_0,P01,P01_01\n";
   const std::string e = errorOf(options());
