@@ -15,27 +15,13 @@
 
 namespace mb {
 
-double measureGemmGflops(Precision precision, int threads, int n, double min_seconds) {
-  setCpuThreads(threads);
-  torch::NoGradGuard no_grad;
-  const auto dtype = precision == Precision::bf16 ? torch::kBFloat16 : torch::kFloat32;
-  const torch::Tensor a = torch::randn({n, n}).to(dtype), b = torch::randn({n, n}).to(dtype);
-  torch::Tensor c = torch::mm(a, b);
-  int reps = 0;
-  const auto start = std::chrono::steady_clock::now();
-  double elapsed = 0;
-  do {
-    c = torch::mm(a, b);
-    ++reps;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  } while (elapsed < min_seconds);
-  return 2.0 * n * n * double(n) * reps / elapsed / 1e9;
-}
+namespace {
 
-double measureGemmGflops(int m, int k, int n, int threads, double min_seconds) {
+// GFLOP/s of an (m x k) x (k x n) product of `dtype` matrices through at::mm.
+double timeMm(int m, int k, int n, torch::ScalarType dtype, int threads, double min_seconds) {
   setCpuThreads(threads);
   torch::NoGradGuard no_grad;
-  const torch::Tensor a = torch::randn({m, k}), b = torch::randn({k, n});
+  const torch::Tensor a = torch::randn({m, k}).to(dtype), b = torch::randn({k, n}).to(dtype);
   torch::Tensor c = torch::mm(a, b);
   int reps = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -46,6 +32,16 @@ double measureGemmGflops(int m, int k, int n, int threads, double min_seconds) {
     elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   } while (elapsed < min_seconds);
   return 2.0 * m * k * double(n) * reps / elapsed / 1e9;
+}
+
+}  // namespace
+
+double measureGemmGflops(Precision precision, int threads, int n, double min_seconds) {
+  return timeMm(n, n, n, precision == Precision::bf16 ? torch::kBFloat16 : torch::kFloat32, threads, min_seconds);
+}
+
+double measureGemmGflops(int m, int k, int n, int threads, double min_seconds) {
+  return timeMm(m, k, n, torch::kFloat32, threads, min_seconds);
 }
 
 namespace {
