@@ -951,7 +951,7 @@ The drawer box is open at the top: inner 0.158 (x) x 0.173 (y), walls 0.08 high.
 # places them so that hinges, handles and knobs fall where the original scene (RoboHive v0.0.5's
 # franka_kitchen.xml) has them, measured relative to the robot base (docs/kitchen.md). The
 # original's dynamics are used except the knobs' and the light switch's damping (0.1 against the
-# original's 2, and a knob friction of 0.05 the original lacks: docs/kitchen.md); light switch
+# original's 2, and a knob friction of 0.15 the original lacks: docs/kitchen.md); light switch
 # friction 1; slide and hinge doors and the microwave door damping 2, friction 2 (MuJoCo's frictionloss).
 
 def kitchen_handle(robot, name, length, standoff, mat):
@@ -1113,7 +1113,7 @@ def make_burners():
                                      box((0.008, 0.004, 0.014), (0, -0.049, 0.019), mat=mark)],
                         [disc, fin]))
         robot.joint(Joint(name + "_joint", "revolute", "stove", name, (x, HOOD_FRONT, z), (0, 0, 0), axis=(0, -1, 0),
-                          lower=-1.57, upper=0.0, effort=5.0, velocity=3.0, damping=0.1, friction=0.05))
+                          lower=-1.57, upper=0.0, effort=5.0, velocity=3.0, damping=0.1, friction=0.15))
         knob_pos[name] = (x, HOOD_FRONT, z)
     robot.comment = """\
 Franka-Kitchen-style stove: the stove block with four burners and the hood above it that carries
@@ -1126,7 +1126,7 @@ Links: stove (root, fixed), knob1 .. knob4 on revolute knob1_joint .. knob4_join
   knob3 = upper right, knob4 = upper left, as seen from the robot. Joint origins:
     knob1 %s, knob2 %s, knob3 %s, knob4 %s.
   Range -1.57 .. 0: 0 = off; turning on is negative (clockwise seen from the robot), fully on at
-  -1.57. Damping 0.1 N m s/rad, friction 0.05 N m. Each knob: disc radius 0.03 and a grip fin
+  -1.57. Damping 0.1 N m s/rad, friction 0.15 N m. Each knob: disc radius 0.03 and a grip fin
   0.014 (x) x 0.035 (y) x 0.056 (z), red mark on the fin's top.""" % tuple(
         vec(knob_pos[n]) for n in ("knob1", "knob2", "knob3", "knob4"))
     return robot

@@ -11,7 +11,7 @@
     knob3 = upper right, knob4 = upper left, as seen from the robot. Joint origins:
       knob1 -0.033 -0.075 2.226, knob2 -0.156 -0.075 2.226, knob3 -0.033 -0.075 2.34, knob4 -0.156 -0.075 2.34.
     Range -1.57 .. 0: 0 = off; turning on is negative (clockwise seen from the robot), fully on at
-    -1.57. Damping 0.1 N m s/rad, friction 0.05 N m. Each knob: disc radius 0.03 and a grip fin
+    -1.57. Damping 0.1 N m s/rad, friction 0.15 N m. Each knob: disc radius 0.03 and a grip fin
     0.014 (x) x 0.035 (y) x 0.056 (z), red mark on the fin's top.
 -->
 <robot name="kitchen_burners">
@@ -190,7 +190,7 @@
     <origin xyz="-0.033 -0.075 2.226" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.57" upper="0" effort="5" velocity="3"/>
-    <dynamics damping="0.1" friction="0.05"/>
+    <dynamics damping="0.1" friction="0.15"/>
   </joint>
   <joint name="knob2_joint" type="revolute">
     <parent link="stove"/>
@@ -198,7 +198,7 @@
     <origin xyz="-0.156 -0.075 2.226" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.57" upper="0" effort="5" velocity="3"/>
-    <dynamics damping="0.1" friction="0.05"/>
+    <dynamics damping="0.1" friction="0.15"/>
   </joint>
   <joint name="knob3_joint" type="revolute">
     <parent link="stove"/>
@@ -206,7 +206,7 @@
     <origin xyz="-0.033 -0.075 2.34" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.57" upper="0" effort="5" velocity="3"/>
-    <dynamics damping="0.1" friction="0.05"/>
+    <dynamics damping="0.1" friction="0.15"/>
   </joint>
   <joint name="knob4_joint" type="revolute">
     <parent link="stove"/>
@@ -214,6 +214,6 @@
     <origin xyz="-0.156 -0.075 2.34" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.57" upper="0" effort="5" velocity="3"/>
-    <dynamics damping="0.1" friction="0.05"/>
+    <dynamics damping="0.1" friction="0.15"/>
   </joint>
 </robot>
