@@ -1,4 +1,5 @@
-// `bench render`: PNG images of every camera of a task after reset(seed).
+// `bench render`: PNG images of every camera of a task after reset(seed), optionally after some
+// steps of its scripted expert.
 
 #include "bench/command.h"
 #include "bench/support/options.h"
@@ -20,6 +21,7 @@ struct RenderArgs {
   std::string task;
   ViewOptions view;
   uint64_t seed = 0;
+  int expert_steps = 0;  ///< policy steps of the scripted expert to run after reset
   bool depth = false, segmentation = false;
   std::string out;
 };
@@ -70,8 +72,18 @@ void run(const RenderArgs& args) {
   fs::create_directories(args.out, ec);
   if (!fs::is_directory(args.out))
     throw std::runtime_error("cannot create output directory '" + args.out + "'" + (ec ? ": " + ec.message() : ""));
-  task->setRenderOptions(options, true);
+  // Rendering only at the end: the expert's steps run with rendering off (the state is the same).
+  task->setRenderOptions(options, false);
   task->reset(args.seed);
+  for (int k = 0; k < args.expert_steps; ++k) {
+    const StepResult r = task->step(task->expertAction());
+    if (r.terminated || r.truncated) {
+      std::cout << args.task << ": the episode of seed " << args.seed << " ended after " << k + 1
+                << " expert steps; rendering that state\n";
+      break;
+    }
+  }
+  task->setRenderOptions(options, true);
   const std::string suffix = "_" + viewName(options.view) + (options.marker ? "_marker" : "");
   for (const std::string& camera : task->info().cameras) {
     const std::string stem = fileStem(args.task) + "_" + camera + suffix;
@@ -92,10 +104,15 @@ void run(const RenderArgs& args) {
 
 CommandRegistration reg([](CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  auto* cmd = app.add_subcommand("render", "Render every camera of a task after reset(seed) to PNG files");
+  auto* cmd = app.add_subcommand("render", "Render every camera of a task after reset(seed), or after N expert steps, to PNG files");
   cmd->add_option("--task", args->task, "task id, e.g. metaworld/drawer-close (see `bench tasks`)")->required();
   args->view.addTo(*cmd);
   cmd->add_option("--seed", args->seed, "episode seed passed to reset()")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--expert-steps", args->expert_steps,
+                  "policy steps of the task's scripted expert to run after reset before rendering (stops early "
+                  "when the episode ends)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_flag("--depth", args->depth, "also write the depth image as 16-bit PNG in millimeters (<stem>_depth.png)");
   cmd->add_flag("--segmentation", args->segmentation,
                 "also write the segmentation, one color per (body, link), background black (<stem>_segmentation.png)");

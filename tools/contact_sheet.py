@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """Contact sheet of a suite's tasks: one row per task (sorted by id), three columns: the `full`
 view, the `no-robot` view and the `full` view with the marker, each the task's first camera after
-reset(seed), rendered by `bench render`.
+reset(seed), rendered by `bench render`. With --steps, each view has one column per number of
+expert steps run before rendering (`bench render --expert-steps`).
 
     /usr/bin/python3 tools/contact_sheet.py [--suite metaworld] [--size 160] [--seed 0]
-        [--bench build/bench/bench] --out docs/metaworld_contact_sheet.png
+        [--steps 0,14,28] [--bench build/bench/bench] --out docs/metaworld_contact_sheet.png
 
 Standard library only (PNG read and written with zlib); the images are laid out on a white
 background with a 4 px gap.
@@ -79,6 +80,7 @@ def main(argv):
     parser.add_argument("--suite", default="metaworld")
     parser.add_argument("--size", type=int, default=160)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--steps", default="0", help="comma-separated expert steps before rendering, one column each")
     parser.add_argument("--bench", default=os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                                         "build", "bench", "bench"))
     parser.add_argument("--out", required=True)
@@ -89,17 +91,23 @@ def main(argv):
     tasks = sorted(w.split()[0] for w in listing.splitlines() if w.split() and w.split()[0].startswith(args.suite + "/"))
     if not tasks:
         sys.exit("contact_sheet: no tasks of suite '%s'" % args.suite)
-    columns = [("full", False), ("no-robot", False), ("full", True)]
+    try:
+        steps = [int(v) for v in args.steps.split(",")]
+    except ValueError:
+        sys.exit("contact_sheet: --steps must be comma-separated integers, got '%s'" % args.steps)
+    if any(v < 0 for v in steps):
+        sys.exit("contact_sheet: --steps must not be negative, got '%s'" % args.steps)
+    columns = [(view, mark, n) for view, mark in (("full", False), ("no-robot", False), ("full", True)) for n in steps]
     gap, size = 4, args.size
     width = len(columns) * size + (len(columns) + 1) * gap
     height = len(tasks) * size + (len(tasks) + 1) * gap
     sheet = [bytearray(b"\xff" * (3 * width)) for _ in range(height)]
     with tempfile.TemporaryDirectory() as tmp:
         for r, task in enumerate(tasks):
-            for c, (view, mark) in enumerate(columns):
+            for c, (view, mark, n) in enumerate(columns):
                 out = os.path.join(tmp, "%d_%d" % (r, c))
                 cmd = [args.bench, "render", "--task", task, "--view", view, "--size", str(size), "--seed",
-                       str(args.seed), "--out", out] + (["--mark"] if mark else [])
+                       str(args.seed), "--expert-steps", str(n), "--out", out] + (["--mark"] if mark else [])
                 subprocess.run(cmd, check=True, capture_output=True)
                 files = sorted(f for f in os.listdir(out) if f.endswith(".png"))
                 if not files:
@@ -109,8 +117,8 @@ def main(argv):
                 for y in range(min(h, size)):
                     sheet[y0 + y][3 * x0:3 * (x0 + min(w, size))] = rows[y][:3 * min(w, size)]
     write_png(args.out, width, height, [bytes(r) for r in sheet])
-    print("%s: %d tasks x (full, no-robot, full + marker), %d px each: %s" % (args.out, len(tasks), size,
-                                                                             ", ".join(tasks)))
+    print("%s: %d tasks x (full, no-robot, full + marker) x expert steps %s, %d px each: %s" % (
+        args.out, len(tasks), args.steps, size, ", ".join(tasks)))
     return 0
 
 

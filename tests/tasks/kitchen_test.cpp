@@ -171,9 +171,12 @@ TEST(KitchenScene, PiecesStandWhereTheOriginalHasThem) {
   EXPECT_LT((knob_site("knob2") - Eigen::Vector3d(-0.256, 0.640, 0.426)).norm(), 0.01);
   EXPECT_LT((knob_site("knob3") - Eigen::Vector3d(-0.133, 0.640, 0.540)).norm(), 0.01);
   EXPECT_LT((knob_site("knob4") - Eigen::Vector3d(-0.256, 0.640, 0.540)).norm(), 0.01);
-  EXPECT_LT((at("slide_cabinet", "slide_handle") - Eigen::Vector3d(-0.108, 0.607, 0.800)).norm(), 0.01);
-  EXPECT_LT((at("hinge_cabinet", "left_handle") - Eigen::Vector3d(-0.682, 0.582, 0.800)).norm(), 0.01);
-  EXPECT_LT((at("hinge_cabinet", "right_handle") - Eigen::Vector3d(-0.526, 0.582, 0.800)).norm(), 0.01);
+  // The two wall cabinets stand where the original has them, moved as docs/kitchen.md says: the
+  // slide cabinet 0.3 m right and 0.25 m nearer, the hinge cabinet 0.3 m right and 6 mm up.
+  const Eigen::Vector3d slide_moved(0.3, -0.25, 0), hinge_moved(0.3, 0, 0.006);
+  EXPECT_LT((at("slide_cabinet", "slide_handle") - Eigen::Vector3d(-0.108, 0.607, 0.800) - slide_moved).norm(), 0.01);
+  EXPECT_LT((at("hinge_cabinet", "left_handle") - Eigen::Vector3d(-0.682, 0.582, 0.800) - hinge_moved).norm(), 0.01);
+  EXPECT_LT((at("hinge_cabinet", "right_handle") - Eigen::Vector3d(-0.526, 0.582, 0.800) - hinge_moved).norm(), 0.01);
   EXPECT_LT((at("microwave", "micro_handle") - Eigen::Vector3d(-0.642, 0.492, -0.008)).norm(), 0.01);
   const int light = s.bodyIndex("light");
   const Eigen::Vector3d tip = w.linkPose(light, 1) * Eigen::Vector3d(0, -0.0815, 0);

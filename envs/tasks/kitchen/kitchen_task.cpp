@@ -42,8 +42,9 @@ KitchenTask::KitchenTask(const std::string& id, const std::string& camera, const
   info_.success_steps = 5;
   info_.env_step_seconds = 0.08;
   // 6: the shared kitchen at the original's layout, the original's success rule over every
-  // articulation (docs/kitchen.md).
-  info_.revision = 6;
+  // articulation; 7: the wall cabinets moved within the arm's reach, knob friction 0.15 N m
+  // (docs/kitchen.md).
+  info_.revision = 7;
   info_.cameras = {camera};
   auto scene = std::make_shared<Scene>();
   scene->timestep = 0.008;
