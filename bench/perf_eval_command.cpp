@@ -69,7 +69,7 @@ CommandRegistration reg([](CLI::App& app) {
   auto a = std::make_shared<PerfEvalArgs>();
   auto* perf = subcommandGroup(app, "perf", "Speed measurements");
   auto* cmd = perf->add_subcommand("eval", "Evaluation-loop frames/s beside encoder-only throughput on the same batches");
-  cmd->add_option("--tasks", a->tasks, "all, a suite or comma-separated ids")->capture_default_str();
+  cmd->add_option("--tasks", a->tasks, "comma-separated: all, suite names and task ids")->capture_default_str();
   a->encoder.spec = "resnet18:random";
   a->encoder.addTo(*cmd, false);
   cmd->add_option("--envs", a->envs, "environments stepped side by side")->capture_default_str();

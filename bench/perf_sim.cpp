@@ -90,7 +90,7 @@ CommandRegistration reg([](CLI::App& app) {
   auto args = std::make_shared<PerfSimArgs>();
   CLI::App* perf = subcommandGroup(app, "perf", "Measure speeds (run `bench perf --help` for the parts)");
   auto* cmd = perf->add_subcommand("sim", "Env steps per second of each task on one thread, without and with rendering");
-  cmd->add_option("--tasks", args->tasks, "all, a suite name, or comma-separated task ids")->capture_default_str();
+  cmd->add_option("--tasks", args->tasks, "comma-separated: all, suite names and task ids")->capture_default_str();
   cmd->add_option("--steps", args->steps, "env steps per measurement")->capture_default_str();
   cmd->add_option("--size", args->size, "rendered image size (square)")->capture_default_str();
   cmd->footer(

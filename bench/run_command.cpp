@@ -44,7 +44,7 @@ void run(const RunArgs& a, CLI::App& cmd) {
 CommandRegistration reg([](CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Train BC policies on frozen encoder features and evaluate them (a sweep)");
-  cmd->add_option("--tasks", a->tasks, "all, a suite, or comma-separated task ids (config key tasks)");
+  cmd->add_option("--tasks", a->tasks, "comma-separated: all, suite names and task ids (config key tasks)");
   cmd->add_option("--encoder", a->encoders,
                   "encoder spec(s), comma-separated; 'state' = privileged-state policy (config key encoders):\n" +
                       encoderSpecHelp());

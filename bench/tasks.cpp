@@ -67,7 +67,7 @@ CommandRegistration reg([](CLI::App& app) {
   auto selection = std::make_shared<std::string>("all");
   auto ids_only = std::make_shared<bool>(false);
   cmd->add_flag("--ids", *ids_only, "print only the selected ids, one per line (for scripts)");
-  cmd->add_option("--tasks", *selection, "which tasks: all, a suite name (metaworld, robosuite, kitchen) or comma-separated ids")
+  cmd->add_option("--tasks", *selection, "which tasks, comma-separated: all, suite names (metaworld, robosuite, kitchen) and task ids")
       ->capture_default_str();
   cmd->footer("Each task is built once to read its facts (no episode is run).");
   cmd->callback([selection, ids_only]() {

@@ -1,5 +1,6 @@
 #include "envs/tasks/registry.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -47,17 +48,27 @@ std::vector<std::string> taskIds() {
 
 std::vector<std::string> selectTasks(const std::string& selection) {
   const std::vector<std::string> all = taskIds();
-  if (selection == "all") return all;
   std::vector<std::string> out;
-  for (const auto& id : all)
-    if (id.rfind(selection + "/", 0) == 0) out.push_back(id);
-  if (!out.empty()) return out;
+  auto add = [&out](const std::string& id) {
+    if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+  };
   std::stringstream ss(selection);
   std::string item;
   while (std::getline(ss, item, ',')) {
     if (item.empty()) continue;
+    if (item == "all") {
+      for (const auto& id : all) add(id);
+      continue;
+    }
+    bool suite = false;
+    for (const auto& id : all)
+      if (id.rfind(item + "/", 0) == 0) {
+        add(id);
+        suite = true;
+      }
+    if (suite) continue;
     if (!factories().count(item)) throw std::invalid_argument("unknown task id '" + item + "' (known: " + knownIds() + ")");
-    out.push_back(item);
+    add(item);
   }
   if (out.empty()) throw std::invalid_argument("no tasks selected by '" + selection + "'");
   return out;

@@ -23,7 +23,8 @@ struct TaskRegistration {
 std::unique_ptr<Task> makeTask(const std::string& id);
 /// Every registered id, sorted.
 std::vector<std::string> taskIds();
-/// Ids matching a selection: "all", a suite name ("metaworld"), or a comma-separated list of ids.
+/// Ids matching a selection: a comma-separated list of "all", suite names ("metaworld") and ids, in
+/// the order given, each id once; throws std::invalid_argument naming an unknown item.
 std::vector<std::string> selectTasks(const std::string& selection);
 
 }  // namespace mb

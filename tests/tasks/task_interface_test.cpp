@@ -113,6 +113,12 @@ TEST(Registry, Selections) {
   EXPECT_EQ(selectTasks("all"), taskIds());
   for (const auto& id : selectTasks("metaworld")) EXPECT_EQ(id.rfind("metaworld/", 0), 0u);
   EXPECT_THROW(selectTasks("metaworld/drawer-close,bogus"), std::invalid_argument);
+  // Suites and ids mix in one list, each id once, in the order given.
+  const std::vector<std::string> mixed = selectTasks("robosuite/panda-lift,metaworld,robosuite/panda-lift");
+  ASSERT_EQ(mixed.size(), selectTasks("metaworld").size() + 1);
+  EXPECT_EQ(mixed.front(), "robosuite/panda-lift");
+  EXPECT_EQ(mixed[1].rfind("metaworld/", 0), 0u);
+  EXPECT_THROW(selectTasks(","), std::invalid_argument);
 }
 
 }  // namespace
