@@ -5,10 +5,10 @@
 
 namespace mb {
 
-/// The tcp pose the arm's servo targets command (forward kinematics of the targets, world frame),
-/// with its position pulled to within `max_lag` (m) of the measured tcp position. Building on
+/// The grasp-frame pose the arm's servo targets command (forward kinematics of the targets, world
+/// frame), with its position pulled to within `max_lag` (m) of the measured grasp-frame position. Building on
 /// commanded rather than measured poses keeps a zero action from drifting under gravity sag;
 /// the lag bound keeps a blocked arm from winding up.
-Eigen::Isometry3d commandedTcpPose(const Robot& robot, const World& world, double max_lag = 0.02);
+Eigen::Isometry3d commandedGraspPose(const Robot& robot, const World& world, double max_lag = 0.02);
 
 }  // namespace mb

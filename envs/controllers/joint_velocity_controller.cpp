@@ -22,14 +22,14 @@ JointVelocityController::JointVelocityController(const Scene& scene, int body, d
 }
 
 Eigen::VectorXd JointVelocityController::positions(const World& world) const {
-  Eigen::VectorXd q(size());
-  for (int k = 0; k < size(); ++k) q[k] = world.jointPosition(body_, links_[k]);
+  Eigen::VectorXd q(actionSize());
+  for (int k = 0; k < actionSize(); ++k) q[k] = world.jointPosition(body_, links_[k]);
   return q;
 }
 
-void JointVelocityController::apply(World& world, const Eigen::VectorXd& action) const {
+void JointVelocityController::apply(World& world, const Eigen::Ref<const Eigen::VectorXd>& action) const {
   const Eigen::VectorXd target = (positions(world) + dt_ * action.cwiseProduct(vmax_)).cwiseMax(lower_).cwiseMin(upper_);
-  for (int k = 0; k < size(); ++k) world.setActuatorTarget(body_, k, target[k]);
+  for (int k = 0; k < actionSize(); ++k) world.setActuatorTarget(body_, k, target[k]);
 }
 
 Eigen::VectorXd JointVelocityController::stepTowards(const Eigen::VectorXd& q, const Eigen::VectorXd& goal) const {

@@ -1,7 +1,8 @@
 #pragma once
-// RoboSuite style control: 7-D action = tcp position delta (up to max_translation m), rotation
-// delta as an axis-angle vector (up to max_rotation rad), gripper; joint servos underneath.
+// RoboSuite style control: 7-D action = grasp-frame position delta (up to max_translation m),
+// rotation delta as an axis-angle vector (up to max_rotation rad), gripper; joint servos underneath.
 
+#include "envs/controllers/controller.h"
 #include "envs/controllers/workspace.h"
 #include "envs/robots/robot.h"
 
@@ -9,14 +10,17 @@
 
 namespace mb {
 
-class OscPoseController {
+class OscPoseController : public Controller {
  public:
+  /// Controls `robot` (which must outlive it); position targets are clipped to `workspace` (world
+  /// frame); a unit action moves by `max_translation` (m) and turns by `max_rotation` (rad).
   OscPoseController(const Robot& robot, const Workspace& workspace, double max_translation = 0.05,
                     double max_rotation = 0.5);
 
   /// action[0..2]: position delta / max_translation (world frame); action[3..5]: rotation delta /
   /// max_rotation as axis-angle in the world frame; action[6]: -1 open, +1 close.
-  void apply(World& world, const Eigen::Matrix<double, 7, 1>& action) const;
+  void apply(World& world, const Eigen::Ref<const Eigen::VectorXd>& action) const override;
+  int actionSize() const override { return 7; }
 
  private:
   const Robot& robot_;

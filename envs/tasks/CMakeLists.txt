@@ -5,7 +5,7 @@ file(GLOB MB_TASK_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/metaworld/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/robosuite/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/kitchen/*.cpp)
-add_library(envs_tasks_archive STATIC task.cpp registry.cpp parts.cpp ${MB_TASK_SOURCES})
+add_library(envs_tasks_archive STATIC task.cpp task_robots.cpp registry.cpp parts.cpp ${MB_TASK_SOURCES})
 target_link_libraries(envs_tasks_archive PUBLIC envs_controllers envs_renderer)
 
 # Registrations are static objects nothing else references: link the whole archive so the linker

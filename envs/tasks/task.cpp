@@ -10,6 +10,7 @@ Task::~Task() = default;
 void Task::finalize(std::shared_ptr<Scene> scene, std::vector<Camera> cameras) {
   scene_ = std::move(scene);
   cameras_ = std::move(cameras);
+  if (robots_.size() > 0) info_.action_dim = robots_.actionSize();
   world_ = std::make_unique<World>(scene_);
   initial_state_ = world_->state();
 }
@@ -29,6 +30,10 @@ const Camera& Task::camera(const std::string& name) const {
   for (const Camera& c : cameras_) known += (known.empty() ? "" : ", ") + c.name;
   throw std::invalid_argument("task " + info_.id + " has no camera '" + name + "' (cameras: " + known + ")");
 }
+
+void Task::applyAction(const Eigen::VectorXd& action) { robots_.apply(*world_, action); }
+
+std::vector<Eigen::Vector3d> Task::markerPoints() const { return robots_.graspPoints(*world_); }
 
 Renderer& Task::renderer() {
   if (!renderer_) renderer_ = std::make_unique<Renderer>(scene_);

@@ -1,12 +1,14 @@
 #pragma once
 // The Gymnasium-like interface every task offers, and the episode loop they share.
-// A task composes a scene from parts (robot, objects), keeps references to them, samples its
-// initial state from a seed, checks success, and scripts an expert over privileged state.
+// A task composes a scene from an arena, a list of robots (each with its base pose and its own
+// controller: task_robots.h) and objects, keeps references to them, samples its initial state
+// from a seed, checks success, and scripts an expert over privileged state.
 
 #include "envs/physics/world.h"
 #include "envs/renderer/camera.h"
 #include "envs/renderer/renderer.h"
 #include "envs/renderer/view.h"
+#include "envs/tasks/task_robots.h"
 
 #include <Eigen/Core>
 #include <map>
@@ -26,7 +28,7 @@ struct TaskInfo {
   std::vector<std::string> cameras;  ///< cameras rendered into observations
   int horizon = 0;                   ///< episode length in env steps
   int action_repeat = 1;             ///< env steps per policy step
-  int action_dim = 0;
+  int action_dim = 0;                ///< the robots' action sizes summed (set by finalize)
   int success_steps = 0;             ///< the episode succeeds once the predicate held on more than this many policy steps
   double env_step_seconds = 0;       ///< simulated time of one env step (s)
   /// Raised whenever the task's dynamics, expert or observations change, so that demonstrations
@@ -82,19 +84,24 @@ class Task {
   const Scene& scene() const { return *scene_; }
   const Camera& camera(const std::string& name) const;
   const std::vector<Camera>& cameras() const { return cameras_; }
-  /// World points (m) of the end effector(s) where the marker is drawn.
-  virtual std::vector<Eigen::Vector3d> markerPoints() const = 0;
+  /// World points (m) of the end effector(s) where the marker is drawn: by default the grasp
+  /// frame of every robot.
+  virtual std::vector<Eigen::Vector3d> markerPoints() const;
+  /// The task's robots and their controllers, in action order.
+  const TaskRobots& robots() const { return robots_; }
   /// Renders camera `name` with the current options (RGB).
   cv::Mat render(const std::string& camera_name);
   Renderer& renderer();
 
  protected:
-  /// Called by subclasses' constructors once the scene and cameras are complete.
+  /// Called by subclasses' constructors once the scene and cameras are complete; sets
+  /// info_.action_dim to the robots' action size.
   void finalize(std::shared_ptr<Scene> scene, std::vector<Camera> cameras);
 
   // The steps every task implements.
   virtual void resetTask(std::mt19937_64& rng) = 0;        ///< place objects and goals; robot to its start
-  virtual void applyAction(const Eigen::VectorXd& action) = 0;  ///< set actuator targets for one env step
+  /// Sets actuator targets for one env step; by default each robot's controller reads its slice.
+  virtual void applyAction(const Eigen::VectorXd& action);
   virtual int substepsPerEnvStep() const = 0;
   virtual bool successPredicate() const = 0;
   virtual double reward() const { return successPredicate() ? 1.0 : 0.0; }
@@ -104,6 +111,7 @@ class Task {
   Observation observe();
 
   TaskInfo info_;
+  TaskRobots robots_;  ///< added while the scene is built, before finalize
   std::shared_ptr<Scene> scene_;
   std::unique_ptr<World> world_;
   std::vector<Camera> cameras_;

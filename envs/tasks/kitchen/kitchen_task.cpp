@@ -38,7 +38,6 @@ KitchenTask::KitchenTask(const std::string& id, const std::string& camera, const
   info_.robot = "panda";
   info_.horizon = 50;
   info_.action_repeat = 1;
-  info_.action_dim = 9;
   info_.success_steps = 5;
   info_.env_step_seconds = 0.08;
   // 6: the shared kitchen at the original's layout, the original's success rule over every
@@ -51,24 +50,26 @@ KitchenTask::KitchenTask(const std::string& id, const std::string& camera, const
   addKitchen(*scene);
   RobotConfig rc;
   rc.name = "panda";
-  rc.urdf = assetPath("robots/panda.urdf");
+  rc.description = assetPath("robots/panda.yaml");
   rc.base_pose = poseXYZYaw(0, 0, 0, M_PI / 2);
   rc.home.resize(7);
   rc.home << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;  // Panda's ready pose, the IK seed below
-  robot_ = std::make_unique<Robot>(*scene, rc);
+  const Robot& arm = robots_.add(*scene, rc, [&](const Robot& r) {
+    return std::make_unique<JointVelocityController>(*scene, r.body(), info_.env_step_seconds);
+  });
+  controller_ = static_cast<const JointVelocityController*>(&robots_.controller(0));
   // Start: tcp 0.3 m above the counter in front of the stove, gripper pointing down.
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   start.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // base frame
   start.translation() = Eigen::Vector3d(0.4, 0.0, 0.3);                                       // base frame
   IkOptions o;
   o.iterations = 300;
-  home_ = solveIk(robot_->chain(), start, rc.home, true, o);
-  controller_ = std::make_unique<JointVelocityController>(*scene, robot_->body(), info_.env_step_seconds);
+  home_ = solveIk(arm.chain(), start, rc.home, true, o);
   std::vector<Camera> cams;
   for (const auto& name : {"left_cap2", "right_cap2"}) cams.push_back(kitchenCamera(name));
   finalize(scene, cams);
   for (size_t b = 0; b < scene_->bodies.size(); ++b) {
-    if (static_cast<int>(b) == robot_->body()) continue;
+    if (static_cast<int>(b) == robot().body()) continue;
     const BodyModel& m = *scene_->bodies[b].model;
     for (size_t l = 1; l < m.links.size(); ++l)
       if (m.links[l].movable()) joints_.push_back({int(b), int(l), m.links[l].lower, m.links[l].upper});
@@ -87,27 +88,26 @@ KitchenTask::Joint KitchenTask::joint(const std::string& body, const std::string
 }
 
 void KitchenTask::resetRobot(std::mt19937_64& rng) {
-  const BodySpec& spec = scene_->bodies[robot_->body()];
-  Eigen::VectorXd q(9);
-  q << home_, Robot::kFingerTravel, Robot::kFingerTravel;
-  for (int k = 0; k < 9; ++k) {
+  const Robot& arm = robot();
+  const BodySpec& spec = scene_->bodies[arm.body()];
+  const int n = arm.armSize(), fingers = arm.fingerCount();
+  Eigen::VectorXd q(n + fingers);
+  q << home_, arm.fingersOpen();
+  for (int k = 0; k < n + fingers; ++k) {  // the body's servos: arm joints, then fingers
     const LinkModel& l = spec.model->links[spec.actuators[k].link];
     q[k] = std::clamp(q[k] + 0.05 * (l.upper - l.lower) * sampleUniform(rng, -0.5, 0.5), l.lower, l.upper);
   }
-  robot_->resetArm(*world_, q.head<7>());
-  for (int f = 0; f < 2; ++f) {
-    world_->setJointPosition(robot_->body(), spec.actuators[7 + f].link, q[7 + f]);
-    world_->setActuatorTarget(robot_->body(), 7 + f, q[7 + f]);
-  }
+  arm.resetArm(*world_, q.head(n));
+  arm.resetFingers(*world_, q.tail(fingers));
 }
 
-void KitchenTask::applyAction(const Eigen::VectorXd& a) { controller_->apply(*world_, a); }
-
 Eigen::VectorXd KitchenTask::proprio() const {
-  Eigen::VectorXd p(9);
-  p.head<7>() = robot_->armPositions(*world_);
-  p.tail<2>() = robot_->fingerPositions(*world_);
-  return p;
+  return robots_.compose([&](int i) {
+    const Robot& r = robots_.robot(i);
+    Eigen::VectorXd p(r.armSize() + r.fingerCount());
+    p << r.armPositions(*world_), r.fingerPositions(*world_);
+    return p;
+  });
 }
 
 Eigen::VectorXd KitchenTask::objectState() const {
@@ -135,17 +135,16 @@ Eigen::Isometry3d KitchenTask::jointFrame(const Joint& j, double q) const {
   return frame * Eigen::AngleAxisd(q, l.axis);
 }
 
-std::vector<Eigen::Vector3d> KitchenTask::markerPoints() const { return {tcp().translation()}; }
-
 Eigen::VectorXd KitchenTask::expertMove(const Eigen::Isometry3d& goal, double fingers, const Eigen::VectorXd& seed,
                                         double gain) const {
   IkOptions o;
   o.iterations = 100;
-  const Eigen::VectorXd q_star = solveIk(robot_->chain(), robot_->config().base_pose.inverse() * goal, seed, true, o);
-  const Eigen::VectorXd q = robot_->armPositions(*world_);
-  Eigen::VectorXd a(9);
-  a.head<7>() = saturate(Eigen::VectorXd(controller_->stepTowards(q, q_star)), gain);
-  a.tail<2>().setConstant(fingers);
+  const Robot& arm = robot();
+  const Eigen::VectorXd q_star = solveIk(arm.chain(), arm.config().base_pose.inverse() * goal, seed, true, o);
+  const Eigen::VectorXd q = arm.armPositions(*world_);
+  Eigen::VectorXd a(controller_->actionSize());
+  a.head(arm.armSize()) = saturate(Eigen::VectorXd(controller_->stepTowards(q, q_star)), gain);
+  a.tail(arm.fingerCount()).setConstant(fingers);
   return a;
 }
 

@@ -27,10 +27,9 @@ class KitchenTask : public Task {
   /// the kitchen within 15 % of its range of its start value (KitchenTask::successPredicate).
   KitchenTask(const std::string& id, const std::string& camera, const std::string& body, const std::string& link,
               double goal);
-  void applyAction(const Eigen::VectorXd& action) override;
   int substepsPerEnvStep() const override { return 10; }  // 10 x 8 ms = 80 ms
+  /// Per robot: arm joint positions (rad), then finger positions (m): 9 entries for the Panda.
   Eigen::VectorXd proprio() const override;
-  std::vector<Eigen::Vector3d> markerPoints() const override;
   /// The 9 kitchen joints in scene order (knob1..knob4, light switch, slide door, left and right
   /// hinge doors, microwave door; rad or m), then point() minus the tcp (m, world frame): the
   /// privileged state the state policy sees.
@@ -45,10 +44,12 @@ class KitchenTask : public Task {
   /// The point the task works at (a handle, a knob's fin, the lever's tip; m, world frame).
   virtual Eigen::Vector3d point() const = 0;
 
-  /// Arm and fingers at their start configuration, each of the 9 joints moved by
+  /// Arm and fingers at their start configuration (fingers open), each servoed joint moved by
   /// 0.05 * (u - 0.5) * its range with u ~ U[0, 1) from `rng` (Franka Kitchen's perturbation).
   void resetRobot(std::mt19937_64& rng);
-  Eigen::Isometry3d tcp() const { return robot_->tcpPose(*world_); }
+  /// The task's one arm (robots().robot(0)).
+  const Robot& robot() const { return robots_.robot(0); }
+  Eigen::Isometry3d tcp() const { return robot().graspPose(*world_); }
   /// Expert action (9-D normalized joint velocities) towards tcp pose `goal` (world frame): for the
   /// arm, q* = inverse kinematics of `goal` started from the fixed joint configuration `seed` (rad;
   /// so q* is a smooth function of `goal` on one branch), then saturate((q* - q) / (vmax dt), gain)
@@ -66,8 +67,7 @@ class KitchenTask : public Task {
 
   Joint joint(const std::string& body, const std::string& link) const;
 
-  std::unique_ptr<Robot> robot_;
-  std::unique_ptr<JointVelocityController> controller_;
+  const JointVelocityController* controller_ = nullptr;  ///< the arm's controller (owned by robots_)
   std::vector<Joint> joints_;  ///< every articulated kitchen joint, reported in objectState
   Joint interest_;             ///< the task's joint of interest
   double goal_ = 0;            ///< its goal (rad or m)

@@ -62,7 +62,7 @@ Eigen::VectorXd BinPickingTask::expertAction() {
   // down into the goal bin as it comes over it.
   const Eigen::Vector3d h = hand();
   const Eigen::Vector3d c = cube();
-  const double opening = robot_->gripperOpening(*world_);
+  const double opening = robot().gripperOpening(*world_);
   if (holding(opening, 2 * kHalf, 0.005, (h - c).norm(), 0.03)) {
     // The hand, not the cube, is steered over the goal: the cube may shift along the fingers (up to
     // 2 cm, the two finger servos push equally hard), and chasing that shift makes it swing. The

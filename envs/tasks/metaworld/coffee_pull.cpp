@@ -63,7 +63,7 @@ Eigen::VectorXd CoffeePullTask::expertAction() {
   const Eigen::Vector3d h = hand();
   const Eigen::Vector3d m = mug();
   const Eigen::Vector3d g = m + kGrasp;
-  const double opening = robot_->gripperOpening(*world_);
+  const double opening = robot().gripperOpening(*world_);
   if (holding(opening, 2 * kMugRadius, 0.01, (h - g).norm(), 0.03)) {
     // Up first, then across: the sideways move fades in as the mug leaves the table, so that its
     // bottom does not drag and turn it in the fingers (the pads hold a turn about their normal weakly).

@@ -68,7 +68,7 @@ Eigen::VectorXd HammerTask::expertAction() {
   // position. The face is measured, so a hammer sagging in the grip is corrected for.
   const Eigen::Vector3d h = hand();
   const Eigen::Vector3d grip = world_->linkPose(hammer_, 0) * kGrip;
-  const double opening = robot_->gripperOpening(*world_);
+  const double opening = robot().gripperOpening(*world_);
   if (holding(opening, 2 * kHandleRadius, 0.01, (h - grip).norm(), 0.03)) {
     const Eigen::Vector3d f = face();
     const Eigen::Vector3d nail = nailHead();

@@ -57,7 +57,7 @@ Eigen::VectorXd LeverPullTask::expertAction() {
   const Eigen::Vector3d h = hand();
   const double raise = raised();
   const Eigen::Vector3d b = ballAt(raise);
-  const double opening = robot_->gripperOpening(*world_);
+  const double opening = robot().gripperOpening(*world_);
   if (holding(opening, 2 * kBallRadius, 0.01, (h - b).norm(), 0.03))
     return expertMove(ballAt(std::min(raise + kLead, M_PI / 2)), 25, kGripClose);
   const double lateral = (h.head<2>() - b.head<2>()).norm();

@@ -53,7 +53,6 @@ MetaWorldTask::MetaWorldTask(const std::string& id, int horizon, const Eigen::Ma
   info_.robot = "sawyer";
   info_.horizon = horizon;
   info_.action_repeat = 2;
-  info_.action_dim = 4;
   info_.success_steps = 10;
   info_.env_step_seconds = 0.0125;
   info_.revision = 2;  // 2: corner camera at Meta-World's pose
@@ -62,15 +61,16 @@ MetaWorldTask::MetaWorldTask(const std::string& id, int horizon, const Eigen::Ma
   addAssetBody(*building_, "table", "objects/table_metaworld.urdf", poseXYZYaw(0, 0.6, 0), true, 1.0);
   RobotConfig rc;
   rc.name = "sawyer";
-  rc.urdf = assetPath("robots/sawyer.urdf");
+  rc.description = assetPath("robots/sawyer.yaml");
   rc.base_pose = poseXYZYaw(0, 0, 0, M_PI / 2);  // the arm's +x faces the table (world +y)
   rc.home.resize(7);
   rc.home << 0, -1.18, 0, 2.18, 0, 0.57, 3.3161;  // Sawyer's neutral pose, refined by IK below
-  robot_ = std::make_unique<Robot>(*building_, rc);
   Workspace ws;
   ws.low = Eigen::Vector3d(-0.525, 0.348, -0.0525);
   ws.high = Eigen::Vector3d(0.525, 1.025, 0.7);
-  controller_ = std::make_unique<EndEffectorDeltaController>(*robot_, ws, 0.01, hand_orientation_);
+  robots_.add(*building_, rc, [&](const Robot& r) {
+    return std::make_unique<EndEffectorDeltaController>(r, ws, 0.01, hand_orientation_);
+  });
 }
 
 void MetaWorldTask::finalizeMetaWorld(std::vector<Camera> cameras) {
@@ -80,25 +80,26 @@ void MetaWorldTask::finalizeMetaWorld(std::vector<Camera> cameras) {
   target.translation() = hand_init_;
   IkOptions o;
   o.iterations = 300;
-  home_ = solveIk(robot_->chain(), robot_->config().base_pose.inverse() * target, robot_->config().home, true, o);
-  const Eigen::Vector3d reached = (robot_->config().base_pose * robot_->chain().forward(home_)).translation();
+  const Robot& arm = robot();
+  home_ = solveIk(arm.chain(), arm.config().base_pose.inverse() * target, arm.config().home, true, o);
+  const Eigen::Vector3d reached = (arm.config().base_pose * arm.chain().forward(home_)).translation();
   if ((reached - hand_init_).norm() > 1e-3)
     throw std::runtime_error(info_.id + ": the arm cannot reach its start position");
 }
 
-void MetaWorldTask::resetRobot() { robot_->resetArm(*world_, home_); }
-
-void MetaWorldTask::applyAction(const Eigen::VectorXd& a) { controller_->apply(*world_, a.head<4>()); }
+void MetaWorldTask::resetRobot() { robot().resetArm(*world_, home_); }
 
 Eigen::VectorXd MetaWorldTask::proprio() const {
-  Eigen::VectorXd p(11);
-  p.head<3>() = hand();
-  p[3] = robot_->gripperOpening(*world_);
-  p.tail<7>() = robot_->armPositions(*world_);
-  return p;
+  return robots_.compose([&](int i) {
+    const Robot& r = robots_.robot(i);
+    const Eigen::VectorXd q = r.armPositions(*world_);
+    Eigen::VectorXd p(4 + q.size());
+    p.head<3>() = r.graspPose(*world_).translation();
+    p[3] = r.gripperOpening(*world_);
+    p.tail(q.size()) = q;
+    return p;
+  });
 }
-
-std::vector<Eigen::Vector3d> MetaWorldTask::markerPoints() const { return {hand()}; }
 
 Eigen::VectorXd MetaWorldTask::expertMove(const Eigen::Vector3d& waypoint, double gain, double grip) const {
   Eigen::VectorXd a(4);

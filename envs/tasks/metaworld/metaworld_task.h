@@ -24,19 +24,19 @@ class MetaWorldTask : public Task {
   MetaWorldTask(const std::string& id, int horizon, const Eigen::Matrix3d& hand_orientation);
   void finalizeMetaWorld(std::vector<Camera> cameras);
 
-  void applyAction(const Eigen::VectorXd& action) override;
   int substepsPerEnvStep() const override { return 5; }  // 5 x 2.5 ms, Meta-World's frame skip
+  /// Per robot: grasp-frame position (m, world), gripper opening (m), arm joint positions (rad):
+  /// 11 entries for the Sawyer.
   Eigen::VectorXd proprio() const override;
-  std::vector<Eigen::Vector3d> markerPoints() const override;
-  /// Puts the arm at its home (tcp at hand_init, gripper down and open).
+  /// Puts the arm at its home (grasp frame at hand_init, gripper down and open).
   void resetRobot();
-  Eigen::Vector3d hand() const { return robot_->tcpPose(*world_).translation(); }
+  /// The task's one arm (robots().robot(0)).
+  const Robot& robot() const { return robots_.robot(0); }
+  Eigen::Vector3d hand() const { return robot().graspPose(*world_).translation(); }
   /// Meta-World expert action: move toward `waypoint` with gain `gain`, gripper effort `grip`.
   Eigen::VectorXd expertMove(const Eigen::Vector3d& waypoint, double gain, double grip) const;
 
   std::shared_ptr<Scene> building_;  ///< the scene under construction (before finalize)
-  std::unique_ptr<Robot> robot_;
-  std::unique_ptr<EndEffectorDeltaController> controller_;
   Eigen::Vector3d hand_init_{0, 0.6, 0.2};   ///< m, world frame
   Eigen::VectorXd home_;                     ///< arm joints putting the tcp at hand_init_
   Eigen::Matrix3d hand_orientation_;         ///< the fixed tcp orientation (world frame)

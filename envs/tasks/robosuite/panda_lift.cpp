@@ -50,7 +50,7 @@ Eigen::VectorXd PandaLiftTask::expertAction() {
   const Eigen::Isometry3d t = tcp();
   const Eigen::Vector3d tp = t.translation();
   const Eigen::Vector3d cp = cube().translation();
-  const double opening = robot_->gripperOpening(*world_);
+  const double opening = robots_.robot(0).gripperOpening(*world_);
   // Orientation: the approach axis back to straight down, and the fingers turned onto the nearest
   // pair of cube faces at a rate sin(4 d) / 4 of the yaw difference d: equal to d near alignment,
   // smooth everywhere (the cube's four-fold symmetry used continuously).

@@ -4,6 +4,8 @@
 #include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
 
+#include <filesystem>
+
 namespace mb {
 
 Camera roboSuiteAgentView() {
@@ -18,51 +20,92 @@ Camera roboSuiteAgentView() {
   return c;
 }
 
-RoboSuiteTask::RoboSuiteTask(const std::string& id, int horizon) {
+namespace {
+
+/// robosuite's Panda start joints (panda_robot.py's init_qpos).
+Eigen::VectorXd pandaHome() {
+  Eigen::VectorXd q(7);
+  q << 0, M_PI / 16, 0, -M_PI / 2 - M_PI / 3, 0, M_PI - 0.2, M_PI / 4;
+  return q;
+}
+
+}  // namespace
+
+RoboSuiteArm pandaAtTable() {
+  RoboSuiteArm a;
+  a.name = "panda";
+  a.description = "robots/panda.yaml";
+  a.base_pose = poseXYZYaw(-0.56, 0, 0.912);
+  a.home = pandaHome();
+  a.workspace.low = Eigen::Vector3d(-0.45, -0.4, kRoboSuiteTableTop + 0.005);
+  a.workspace.high = Eigen::Vector3d(0.4, 0.4, kRoboSuiteTableTop + 0.6);
+  return a;
+}
+
+std::vector<RoboSuiteArm> opposedPandas() {
+  std::vector<RoboSuiteArm> arms;
+  for (int i = 0; i < 2; ++i) {
+    const double yaw = i == 0 ? M_PI / 2 : -M_PI / 2;
+    const Eigen::Vector2d xy = Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(-0.6, 0);
+    RoboSuiteArm a;
+    a.name = "panda" + std::to_string(i);
+    a.description = "robots/panda.yaml";
+    a.base_pose = poseXYZYaw(xy.x(), xy.y(), 0.912, yaw);
+    a.home = pandaHome();
+    // The space between the two bases, from 0.2 m below to 0.7 m above their height.
+    a.workspace.low = Eigen::Vector3d(-0.5, -0.5, 0.712);
+    a.workspace.high = Eigen::Vector3d(0.5, 0.5, 1.612);
+    arms.push_back(a);
+  }
+  return arms;
+}
+
+RoboSuiteTask::RoboSuiteTask(const std::string& id, int horizon)
+    : RoboSuiteTask(id, horizon, RoboSuiteArena::Table, {pandaAtTable()}) {}
+
+RoboSuiteTask::RoboSuiteTask(const std::string& id, int horizon, RoboSuiteArena arena,
+                             const std::vector<RoboSuiteArm>& arms) {
   info_.id = id;
   info_.suite = "robosuite";
-  info_.robot = "panda";
+  for (const RoboSuiteArm& a : arms) info_.robot += (info_.robot.empty() ? "" : ",") + std::filesystem::path(a.description).stem().string();
   info_.horizon = horizon;
   info_.action_repeat = 2;
-  info_.action_dim = 7;
   info_.success_steps = 5;
   info_.env_step_seconds = 0.05;
   info_.revision = 2;  // 2: agentview at robosuite's pose, continuous proprio and object state, clonable expert
   building_ = std::make_shared<Scene>();
   building_->timestep = 0.0025;
-  addAssetBody(*building_, "table", "objects/table_robosuite.urdf", poseXYZYaw(0, 0, kTableTop), true, 1.0);
-  RobotConfig rc;
-  rc.name = "panda";
-  rc.urdf = assetPath("robots/panda.urdf");
-  rc.base_pose = poseXYZYaw(-0.56, 0, 0.912);
-  rc.home.resize(7);
-  rc.home << 0, M_PI / 16, 0, -M_PI / 2 - M_PI / 3, 0, M_PI - 0.2, M_PI / 4;  // robosuite's Panda start
-  robot_ = std::make_unique<Robot>(*building_, rc);
-  Workspace ws;
-  ws.low = Eigen::Vector3d(-0.45, -0.4, kTableTop + 0.005);
-  ws.high = Eigen::Vector3d(0.4, 0.4, kTableTop + 0.6);
-  controller_ = std::make_unique<OscPoseController>(*robot_, ws);
+  if (arena == RoboSuiteArena::Table)
+    addAssetBody(*building_, "table", "objects/table_robosuite.urdf", poseXYZYaw(0, 0, kTableTop), true, 1.0);
+  for (const RoboSuiteArm& a : arms) {
+    RobotConfig rc;
+    rc.name = a.name;
+    rc.description = assetPath(a.description);
+    rc.base_pose = a.base_pose;
+    rc.home = a.home;
+    robots_.add(*building_, rc, [&](const Robot& r) { return std::make_unique<OscPoseController>(r, a.workspace); });
+  }
 }
 
 void RoboSuiteTask::finalizeRoboSuite(std::vector<Camera> cameras) { finalize(building_, std::move(cameras)); }
 
-void RoboSuiteTask::resetRobot() { robot_->resetArm(*world_, robot_->config().home); }
-
-void RoboSuiteTask::applyAction(const Eigen::VectorXd& a) { controller_->apply(*world_, a.head<7>()); }
-
-Eigen::VectorXd RoboSuiteTask::proprio() const {
-  const Eigen::Isometry3d t = tcp();
-  // The orientation as the rotation matrix's first two columns: continuous, unlike a quaternion,
-  // whose sign flips when the gripper points down (w near 0).
-  Eigen::VectorXd p(10);
-  p.head<3>() = t.translation();
-  p.segment<3>(3) = t.linear().col(0);
-  p.segment<3>(6) = t.linear().col(1);
-  p[9] = robot_->gripperOpening(*world_);
-  return p;
+void RoboSuiteTask::resetRobot() {
+  for (int i = 0; i < robots_.size(); ++i) robots_.robot(i).resetArm(*world_, robots_.robot(i).config().home);
 }
 
-std::vector<Eigen::Vector3d> RoboSuiteTask::markerPoints() const { return {tcp().translation()}; }
+Eigen::VectorXd RoboSuiteTask::proprio() const {
+  return robots_.compose([&](int i) {
+    const Eigen::Isometry3d t = tcp(i);
+    // The orientation as the rotation matrix's first two columns: continuous, unlike a quaternion,
+    // whose sign flips when the gripper points down (w near 0).
+    Eigen::VectorXd p(10);
+    p.head<3>() = t.translation();
+    p.segment<3>(3) = t.linear().col(0);
+    p.segment<3>(6) = t.linear().col(1);
+    p[9] = robots_.robot(i).gripperOpening(*world_);
+    return p;
+  });
+}
 
 Eigen::VectorXd RoboSuiteTask::expertMove(const Eigen::Vector3d& position, const Eigen::Vector3d& rotation,
                                           double gain, double grip, double max_speed) const {

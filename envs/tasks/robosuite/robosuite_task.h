@@ -1,6 +1,7 @@
 #pragma once
-// What every RoboSuite style single-arm task shares: a Panda-like arm at the end of a table,
-// operational-space pose control (7-D) at 20 Hz, action repeat 2.
+// What every RoboSuite style task shares: an arena (robosuite's table, or the empty floor of the
+// two-arm tasks), one or more arms, each with its own operational-space pose controller (7-D per
+// arm, side by side), 20 Hz control, action repeat 2.
 
 #include "envs/controllers/osc_pose_controller.h"
 #include "envs/robots/robot.h"
@@ -10,30 +11,55 @@
 
 namespace mb {
 
+/// World z (m) of the surface of robosuite's table.
+inline constexpr double kRoboSuiteTableTop = 0.8;
+
+/// One arm of a RoboSuite style task: which robot, where, its start and its controller's box.
+struct RoboSuiteArm {
+  std::string name;             ///< body name in the scene (unique)
+  std::string description;      ///< robot description file, relative to assets/ (docs/robots.md)
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  ///< base link frame (world)
+  Eigen::VectorXd home;         ///< arm joints at reset (rad)
+  Workspace workspace;          ///< box (world frame) bounding the arm's grasp-frame targets
+};
+
+/// robosuite's arenas: TableArena (the 0.8 m table with its top at z 0.8) or EmptyArena (nothing
+/// but the floor, which the scene does not model).
+enum class RoboSuiteArena { Table, Empty };
+
+/// robosuite's Panda at the end of the table: base at (-0.56, 0, 0.912), start joints
+/// (0, pi/16, 0, -pi/2 - pi/3, 0, pi - 0.2, pi/4), body "panda".
+RoboSuiteArm pandaAtTable();
+/// robosuite's two-arm "opposed" configuration of two Pandas (bodies "panda0", "panda1"): arm i at
+/// yaw theta_i (+pi/2, -pi/2), position Rz(theta_i) (-0.6, 0, 0) at height 0.912, facing each
+/// other across the world origin; robosuite's Panda start joints.
+std::vector<RoboSuiteArm> opposedPandas();
+
 class RoboSuiteTask : public Task {
  protected:
-  /// Builds the arena (table with its top at z = kTableTop, robot) into building_.
+  /// Builds the table arena and pandaAtTable() into building_.
   RoboSuiteTask(const std::string& id, int horizon);
+  /// Builds `arena`, then `arms` in action order (each with an OSC_POSE controller) into building_.
+  RoboSuiteTask(const std::string& id, int horizon, RoboSuiteArena arena, const std::vector<RoboSuiteArm>& arms);
   void finalizeRoboSuite(std::vector<Camera> cameras);
 
-  void applyAction(const Eigen::VectorXd& action) override;
   int substepsPerEnvStep() const override { return 20; }  // 20 x 2.5 ms = 50 ms (20 Hz control)
-  /// tcp position (m, world), the tcp rotation's x and y axes (world), gripper opening (m), arm
-  /// joint positions (rad): 17 entries.
+  /// Per arm: grasp-frame position (m, world), the grasp frame's x and y axes (world), gripper
+  /// opening (m): 10 entries per arm, side by side.
   Eigen::VectorXd proprio() const override;
-  std::vector<Eigen::Vector3d> markerPoints() const override;
+  /// Every arm at its home, hands open.
   void resetRobot();
-  Eigen::Isometry3d tcp() const { return robot_->tcpPose(*world_); }
-  /// Expert action: tcp towards `position` (m, world frame) and turned by `rotation` (axis-angle,
-  /// rad, world frame), each proportional with gain `gain` and saturated with its direction kept
-  /// (translation at `max_speed`, a fraction of the largest step), gripper effort `grip`.
+  /// Grasp frame of arm `arm` (world frame).
+  Eigen::Isometry3d tcp(int arm = 0) const { return robots_.robot(arm).graspPose(*world_); }
+  /// Expert action of arm 0: grasp frame towards `position` (m, world frame) and turned by
+  /// `rotation` (axis-angle, rad, world frame), each proportional with gain `gain` and saturated
+  /// with its direction kept (translation at `max_speed`, a fraction of the largest step), gripper
+  /// effort `grip`.
   Eigen::VectorXd expertMove(const Eigen::Vector3d& position, const Eigen::Vector3d& rotation, double gain,
                              double grip, double max_speed = 1.0) const;
 
-  static constexpr double kTableTop = 0.8;  ///< m, world z of the table surface
+  static constexpr double kTableTop = kRoboSuiteTableTop;  ///< m, world z of the table surface
   std::shared_ptr<Scene> building_;
-  std::unique_ptr<Robot> robot_;
-  std::unique_ptr<OscPoseController> controller_;
 };
 
 /// RoboSuite's 'agentview' style camera: in front of the table, facing the robot (world frame).

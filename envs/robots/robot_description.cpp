@@ -1,0 +1,67 @@
+#include "envs/robots/robot_description.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace mb {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw std::runtime_error(path + ": " + what);
+}
+
+YAML::Node required(const std::string& path, const YAML::Node& parent, const std::string& key,
+                    const std::string& where) {
+  if (!parent.IsMap()) fail(path, where + " must be a map");
+  YAML::Node n = parent[key];
+  if (!n) fail(path, "missing key '" + where + (where.empty() ? "" : ".") + key + "'");
+  return n;
+}
+
+template <typename T>
+T scalar(const std::string& path, const YAML::Node& parent, const std::string& key, const std::string& where) {
+  const YAML::Node n = required(path, parent, key, where);
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "not a scalar");
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(path, "key '" + where + (where.empty() ? "" : ".") + key + "' has a bad value");
+  }
+}
+
+}  // namespace
+
+RobotDescription loadRobotDescription(const std::string& path) {
+  if (!std::ifstream(path)) fail(path, "cannot open the robot description");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    fail(path, std::string("malformed YAML: ") + e.what());
+  }
+  RobotDescription d;
+  d.file = path;
+  const std::filesystem::path urdf = scalar<std::string>(path, root, "urdf", "");
+  d.urdf = urdf.is_absolute() ? urdf.string() : (std::filesystem::path(path).parent_path() / urdf).string();
+  d.grasp_frame = scalar<std::string>(path, root, "grasp_frame", "");
+  const YAML::Node hand = required(path, root, "hand", "");
+  d.hand_root = scalar<std::string>(path, hand, "root", "hand");
+  const YAML::Node fingers = required(path, hand, "fingers", "hand");
+  if (!fingers.IsSequence()) fail(path, "hand.fingers must be a list (empty for a hand without fingers)");
+  for (size_t i = 0; i < fingers.size(); ++i) {
+    const std::string where = "hand.fingers[" + std::to_string(i) + "]";
+    FingerDescription f;
+    f.link = scalar<std::string>(path, fingers[i], "link", where);
+    f.open = scalar<double>(path, fingers[i], "open", where);
+    f.closed = scalar<double>(path, fingers[i], "closed", where);
+    if (f.open == f.closed) fail(path, where + ": open and closed are the same joint value");
+    d.fingers.push_back(f);
+  }
+  return d;
+}
+
+}  // namespace mb
