@@ -1,4 +1,4 @@
-"""The Meta-World-style task objects, for tools/make_assets.py (which calls `metaworld_objects()`).
+"""The Meta-World-style task objects (tools/make_assets.py collects them by `metaworld_objects()`).
 
 Every object is made here from primitives (boxes, cylinders, spheres) with the sizes, joints and
 ranges of Meta-World v2 that docs/metaworld.md lists beside ours. Nothing is copied from the
@@ -6,9 +6,13 @@ original's files. Frames follow docs/assets.md: origin on the object's bottom, z
 robot works on towards -y.
 """
 
-import make_assets as ma
-from make_assets import Geom, Joint, Link, Robot, box, cyl, sphere, num, vec, HALF_PI
+from assetgen.geometry import HALF_PI, add, num, rpy_matrix, scale, sub, vec
+from assetgen.objects import handle_bar, make_table
+from assetgen.urdf import Geom, Joint, Link, Robot, box, cyl, sphere, static_box_link
 
+DRAWER_GREEN = (0.16, 0.55, 0.32, 1.0)   # green drawer cabinet
+DRAWER_LIGHT = (0.45, 0.78, 0.45, 1.0)   # light green drawer
+HANDLE_YELLOW = (0.98, 0.80, 0.10, 1.0)  # yellow handles
 BUTTON_BOX = (0.95, 0.62, 0.12, 1.0)     # orange housing
 BUTTON_CAP = (0.85, 0.15, 0.55, 1.0)     # magenta cap
 WINDOW_FRAME = (0.93, 0.93, 0.90, 1.0)   # off-white frame
@@ -33,13 +37,58 @@ BIN_GOAL = (0.55, 0.75, 0.95, 1.0)       # light blue goal bin
 BIN_CUBE = (0.10, 0.75, 0.20, 1.0)       # green cube
 
 
+def make_drawer():
+    robot = Robot("drawer", "")
+    green = robot.material("drawer_green", DRAWER_GREEN)
+    light = robot.material("drawer_light", DRAWER_LIGHT)
+    yellow = robot.material("handle_yellow", HANDLE_YELLOW)
+    W, D, H, t = 0.20, 0.20, 0.16, 0.01
+    cabinet = [
+        (box((W, D, t), (0, 0, t / 2)), green),                                  # bottom
+        (box((W, D, t), (0, 0, H - t / 2)), green),                              # top
+        (box((t, D, H - 2 * t), (-(W - t) / 2, 0, H / 2)), green),               # left side
+        (box((t, D, H - 2 * t), ((W - t) / 2, 0, H / 2)), green),                # right side
+        (box((W - 2 * t, t, H - 2 * t), (0, (D - t) / 2, H / 2)), green),        # back
+    ]
+    static_box_link(robot, "cabinet", cabinet, 3.0)
+    # Drawer: front panel overlapping the cabinet front, an open-topped box behind it.
+    front_y = -D / 2 - 0.006
+    z0 = 0.012
+    inner_w, depth, wall_h, wt = 0.17, 0.185, 0.08, 0.006
+    drawer = [
+        (box((0.19, 0.012, 0.14), (0, front_y, z0 + 0.07)), light),                           # front
+        (box((inner_w, depth, wt), (0, -D / 2 + depth / 2, z0 + wt / 2)), light),             # bottom
+        (box((wt, depth, wall_h), (-(inner_w - wt) / 2, -D / 2 + depth / 2, z0 + wall_h / 2)), light),
+        (box((wt, depth, wall_h), ((inner_w - wt) / 2, -D / 2 + depth / 2, z0 + wall_h / 2)), light),
+        (box((inner_w, wt, wall_h), (0, -D / 2 + depth - wt / 2, z0 + wall_h / 2)), light),  # back
+    ]
+    static_box_link(robot, "drawer", drawer, 0.5)
+    robot.joint(Joint("drawer_joint", "prismatic", "cabinet", "drawer", (0, 0, 0), (0, 0, 0), axis=(0, -1, 0),
+                      lower=0.0, upper=0.16, effort=100.0, velocity=1.0, damping=2.0, friction=1.0))
+    handle_xyz = (0, front_y - 0.006 - 0.028, 0.09)
+    handle_bar(robot, "drawer_handle", 0.10, 0.008, 0.028, "x", yellow, 0.05)
+    robot.joint(Joint("drawer_handle_joint", "fixed", "drawer", "drawer_handle", handle_xyz))
+    robot.comment = """\
+Meta-World-style drawer cabinet.
+Frame: origin at the bottom centre of the cabinet, z up, front face towards -y (facing the
+  robot). Cabinet 0.20 (x) x 0.20 (y) x 0.16 (z): x -0.1 .. 0.1, y -0.1 .. 0.1 (front at y -0.1).
+Links: cabinet (root, fixed), drawer on prismatic drawer_joint (axis 0 -1 0: q > 0 pulls the
+  drawer out towards -y; q = 0 closed, q = 0.16 fully open; damping 2 N s/m, friction 1 N),
+  drawer_handle fixed to the drawer front: a horizontal bar along x, 0.10 long, radius 0.008,
+  on two standoffs 0.028 deep.
+Handle bar centre at q = 0: %s (cabinet frame); at q it is at y %s - q.
+The drawer box is open at the top: inner 0.158 (x) x 0.173 (y), walls 0.08 high.""" % (
+        vec(handle_xyz), num(handle_xyz[1]))
+    return robot
+
+
 def make_button_box():
     """Top-down button box: Meta-World's buttonbox turned so that the button points up."""
     robot = Robot("button_box", "")
     housing_mat = robot.material("button_box", BUTTON_BOX)
     cap_mat = robot.material("button_cap", BUTTON_CAP)
     half_x, half_y, height = 0.12, 0.12, 0.204
-    ma.static_box_link(robot, "button_box", [(box((2 * half_x, 2 * half_y, height), (0, 0, height / 2)),
+    static_box_link(robot, "button_box", [(box((2 * half_x, 2 * half_y, height), (0, 0, height / 2)),
                                               housing_mat)], 11.2)
     cap_r, cap_half, cap_z = 0.043, 0.011, 0.297
     rod_r, rod_bottom = 0.021, height
@@ -69,7 +118,7 @@ def make_window():
     frame_mat = robot.material("window_frame", WINDOW_FRAME)
     sash_mat = robot.material("window_sash", WINDOW_SASH)
     pane_mat = robot.material("window_pane", WINDOW_PANE)
-    yellow = robot.material("handle_yellow", ma.HANDLE_YELLOW)
+    yellow = robot.material("handle_yellow", HANDLE_YELLOW)
     centre_z = 0.2          # Meta-World's window body height: the sash and pane centre
     post = 0.02
     frame = [
@@ -80,13 +129,13 @@ def make_window():
         (box((0.46, 0.035, post), (0, 0.008, 0.01 + post / 2)), frame_mat),            # bottom rail
         (box((0.2, 0.01, 0.3), (0.1, 0.013, centre_z)), pane_mat),                     # fixed pane
     ]
-    ma.static_box_link(robot, "window_frame", frame, 3.95)
+    static_box_link(robot, "window_frame", frame, 3.95)
     sash = box((0.2, 0.01, 0.3), (-0.1, 0, 0))
     robot.link(Link("sash", 0.64, [box(sash.dims, sash.xyz, mat=sash_mat)], [sash]))
     robot.joint(Joint("window_slide", "prismatic", "window_frame", "sash", (0, 0, centre_z), (0, 0, 0),
                       axis=(1, 0, 0), lower=0.0, upper=0.2, effort=100.0, velocity=1.0, damping=2.0, friction=1.0))
     handle_xyz = (-0.014, -0.095, 0)
-    ma.handle_bar(robot, "window_handle", 0.09, 0.008, 0.09, "z", yellow, 0.02)
+    handle_bar(robot, "window_handle", 0.09, 0.008, 0.09, "z", yellow, 0.02)
     robot.joint(Joint("window_handle_joint", "fixed", "sash", "window_handle", handle_xyz))
     robot.comment = """\
 Meta-World-style horizontally sliding window (window-close).
@@ -116,9 +165,9 @@ def make_door():
     robot = Robot("door", "")
     safe_mat = robot.material("safe_grey", SAFE_GREY)
     door_mat = robot.material("door_red", DOOR_RED)
-    yellow = robot.material("handle_yellow", ma.HANDLE_YELLOW)
+    yellow = robot.material("handle_yellow", HANDLE_YELLOW)
     height = 0.30
-    ma.static_box_link(robot, "safe", [(box((0.44, 0.2, height), (0, 0.01, height / 2)), safe_mat)], 10.2)
+    static_box_link(robot, "safe", [(box((0.44, 0.2, height), (0, 0.01, height / 2)), safe_mat)], 10.2)
     hinge = (-0.185, -0.1, height / 2)   # door_link of the original, with the safe's centre at z 0.15
     panel = box((0.36, 0.02, 0.246), (0.185, 0, 0))
     post = along_y(0.013, 0.047, (0.325, -0.065, 0))
@@ -194,7 +243,7 @@ def make_coffee_machine():
         (box((W, D, H), (0, 0, H / 2)), body_mat),                                        # main body
         (spout, trim),                                                                    # spout
     ]
-    ma.static_box_link(robot, "coffee_machine", parts, 16.9)
+    static_box_link(robot, "coffee_machine", parts, 16.9)
     button = box((0.04, 0.02, 0.04), (0, -0.01, 0))
     robot.link(Link("machine_button", 0.02, [box(button.dims, button.xyz, mat=green)], [button]))
     robot.joint(Joint("machine_button_joint", "prismatic", "coffee_machine", "machine_button", (0, front, 0.3),
@@ -242,14 +291,14 @@ def inertia_of(parts):
     mass = sum(m for _, m in parts)
     com = (0.0, 0.0, 0.0)
     for g, m in parts:
-        com = ma.add(com, ma.scale(g.xyz, m / mass))
+        com = add(com, scale(g.xyz, m / mass))
     inertia = [0.0, 0.0, 0.0]
     for g, m in parts:
-        r = ma.rpy_matrix(g.rpy)
+        r = rpy_matrix(g.rpy)
         local = g.local_inertia(m)
         for i in range(3):
             inertia[i] += sum(r[i][k] ** 2 * local[k] for k in range(3))
-        d = ma.sub(g.xyz, com)
+        d = sub(g.xyz, com)
         inertia[0] += m * (d[1] ** 2 + d[2] ** 2)
         inertia[1] += m * (d[0] ** 2 + d[2] ** 2)
         inertia[2] += m * (d[0] ** 2 + d[1] ** 2)
@@ -291,7 +340,7 @@ def make_nail_box():
     robot = Robot("nail_box", "")
     blue = robot.material("nail_block", NAIL_BLOCK)
     steel = robot.material("nail_steel", NAIL_STEEL)
-    ma.static_box_link(robot, "nail_box", [(box((0.2, 0.2, 0.22), (0, 0, 0.11)), blue)], 2.0)
+    static_box_link(robot, "nail_box", [(box((0.2, 0.2, 0.22), (0, 0, 0.11)), blue)], 2.0)
     head = along_y(0.03, 0.009, (0, -0.005, 0))
     shaft = along_y(0.01, 0.06, (0, 0.055, 0))
     robot.link(Link("nail", 0.089, [Geom("cylinder", head.dims, head.xyz, head.rpy, steel),
@@ -328,7 +377,7 @@ def make_bins():
     robot = Robot("bins", "")
     start = robot.material("bin_start", BIN_START)
     goal = robot.material("bin_goal", BIN_GOAL)
-    ma.static_box_link(robot, "bins", bin_boxes(-0.12, start) + bin_boxes(0.12, goal), 0.6)
+    static_box_link(robot, "bins", bin_boxes(-0.12, start) + bin_boxes(0.12, goal), 0.6)
     robot.comment = """\
 Meta-World-style bins (bin-picking): two open bins side by side, static.
 Frame: origin on the table between the bins, z up. Start bin (grey) centred at (-0.12, 0), goal
@@ -350,6 +399,11 @@ Frame: at the cube's centre, axes along its edges.""")
 def metaworld_objects():
     """{relative path under assets/: Robot} of every Meta-World-style task object made here."""
     return {
+        "objects/table_metaworld.urdf": make_table("table_metaworld", (1.0, 0.8), 0.04, -0.75, 0.05, """\
+Meta-World-style table (static).
+Frame: origin at the centre of the top surface, z up. Top 1.0 (x) x 0.8 (y) x 0.04; four legs
+  0.05 x 0.05 down to z -0.75 (the floor)."""),
+        "objects/drawer.urdf": make_drawer(),
         "objects/button_box.urdf": make_button_box(),
         "objects/window.urdf": make_window(),
         "objects/door.urdf": make_door(),
