@@ -21,6 +21,7 @@ struct DemoArgs {
   int episodes = 25;
   uint64_t seed = 0;
   int threads = 1;
+  double noise = 0;  ///< DART-style action noise (std per entry), as a sweep's demo_noise
   ViewOptions view;
 };
 
@@ -29,6 +30,8 @@ void run(const DemoArgs& args) {
   if (args.episodes < 1) throw std::invalid_argument("--episodes must be at least 1, got " + std::to_string(args.episodes));
   if (args.threads < 1) throw std::invalid_argument("--threads must be at least 1, got " + std::to_string(args.threads));
   if (args.out.empty()) throw std::invalid_argument("--out FILE is required");
+  if (!(args.noise >= 0 && args.noise <= 1))
+    throw std::invalid_argument("--noise must be in [0, 1] (action units), got " + std::to_string(args.noise));
   // Built here first: an unknown id fails before any thread starts, and the facts go into env_args.
   TaskInfo info = makeTask(args.task)->info();
 
@@ -40,6 +43,7 @@ void run(const DemoArgs& args) {
   parallel.threads = args.threads;
   parallel.render = options;
   parallel.render_enabled = true;
+  parallel.record.action_noise = args.noise;
 
   std::vector<uint64_t> dropped;
   std::vector<int> lengths;  // policy steps of the successful episodes
@@ -90,6 +94,10 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("--episodes", args->episodes, "episodes to run, with seeds S, S+1, ..., S+N-1")->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed S of the first episode")->check(CLI::NonNegativeNumber)->capture_default_str();
   args->view.addTo(*cmd);
+  cmd->add_option("--noise", args->noise,
+                  "DART-style noise: std of the Gaussian added to each executed action entry (the expert's action "
+                  "is recorded), as `bench run`'s demo_noise")
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads,
                   "worker threads, each with its own task and renderer (the file is identical for any count)")
       ->capture_default_str();
