@@ -2,7 +2,7 @@
 // and a summary of a dataset folder.
 
 #include "bench/command.h"
-#include "bench/support/options.h"
+#include "bench/cli/options.h"
 #include "encoder/datasets/clip_dataset.h"
 #include "encoder/datasets/epic_import.h"
 

@@ -1,10 +1,10 @@
 // `bench demos`: expert demonstrations of a task, written as a robomimic-style HDF5 file.
 
 #include "bench/command.h"
-#include "bench/support/demo_file.h"
-#include "bench/support/episode.h"
-#include "bench/support/options.h"
-#include "bench/support/progress.h"
+#include "bench/demos/demo_file.h"
+#include "bench/demos/episode.h"
+#include "bench/cli/options.h"
+#include "bench/cli/progress.h"
 #include "envs/tasks/registry.h"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // motion along an expert rollout, plotted over time beside the true end-effector motion.
 
 #include "bench/command.h"
-#include "bench/support/options.h"
+#include "bench/cli/options.h"
 #include "encoder/pretrain/pretrain.h"
 #include "envs/tasks/registry.h"
 

@@ -2,7 +2,7 @@
 // CPU's measured multiply-add peak (the roofline).
 
 #include "bench/command.h"
-#include "bench/support/options.h"
+#include "bench/cli/options.h"
 #include "encoder/encoder.h"
 #include "encoder/onednn_resnet.h"
 #include "encoder/perf.h"

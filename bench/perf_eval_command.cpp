@@ -2,8 +2,8 @@
 
 #include "bench/command.h"
 #include "bench/encoder_cli.h"
-#include "bench/support/evaluate.h"
-#include "bench/support/options.h"
+#include "bench/pipeline/evaluate.h"
+#include "bench/cli/options.h"
 #include "envs/tasks/registry.h"
 
 #include <chrono>
@@ -40,7 +40,7 @@ void run(const PerfEvalArgs& a) {
     for (int e = 0; e < a.envs; ++e) envs.push_back(makeTask(id));
     const TaskInfo info = envs[0]->info();
     policy::PolicyConfig pc;
-    pc.input_dim = observationEmbedDim(*encoder, info);
+    pc.input_dim = cameraLayout(*encoder, info).embedDim();
     pc.action_dim = info.action_dim;
     pc.steps = 1;
     policy::BcPolicy bc(pc);

@@ -1,7 +1,7 @@
 // `bench perf sim`: simulation speed per task, with and without rendering, on one thread.
 
 #include "bench/command.h"
-#include "bench/support/options.h"
+#include "bench/cli/options.h"
 #include "envs/tasks/registry.h"
 
 #include <algorithm>

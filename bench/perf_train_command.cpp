@@ -2,7 +2,7 @@
 // same heads trained together (policy::trainTogether), beside the GEMM rate at the head's shape.
 
 #include "bench/command.h"
-#include "bench/support/options.h"
+#include "bench/cli/options.h"
 #include "encoder/perf.h"
 #include "policy/bc_policy.h"
 

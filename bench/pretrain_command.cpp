@@ -2,7 +2,7 @@
 // objectives (the motion encoder or a baseline's) and exports it as a project encoder checkpoint.
 
 #include "bench/command.h"
-#include "bench/support/progress.h"
+#include "bench/cli/progress.h"
 #include "encoder/pretrain/pretrain.h"
 
 #include <cstdio>

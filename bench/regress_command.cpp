@@ -2,8 +2,8 @@
 // rate drops by more than binomial noise explains.
 
 #include "bench/command.h"
-#include "bench/support/stats.h"
-#include "bench/support/sweep.h"
+#include "bench/analysis/stats.h"
+#include "bench/pipeline/run_record.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,7 +2,7 @@
 // steps of its scripted expert.
 
 #include "bench/command.h"
-#include "bench/support/options.h"
+#include "bench/cli/options.h"
 #include "envs/tasks/registry.h"
 
 #include <opencv2/imgcodecs.hpp>

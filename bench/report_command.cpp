@@ -4,11 +4,11 @@
 // index.html, from one or more run folders.
 
 #include "bench/command.h"
-#include "bench/support/parallel.h"
-#include "bench/support/report_analysis.h"
-#include "bench/support/rliable.h"
-#include "bench/support/stats.h"
-#include "bench/support/sweep.h"
+#include "bench/analysis/parallel.h"
+#include "bench/analysis/report_analysis.h"
+#include "bench/analysis/rliable.h"
+#include "bench/analysis/stats.h"
+#include "bench/pipeline/run_record.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,8 +1,8 @@
 // `bench run`: the benchmark sweep (demos -> features -> BC training -> evaluation -> records).
 
 #include "bench/command.h"
-#include "bench/support/run_config.h"
-#include "bench/support/sweep.h"
+#include "bench/pipeline/run_config.h"
+#include "bench/pipeline/sweep.h"
 #include "encoder/encoder.h"
 
 #include <cstdio>

@@ -2,7 +2,7 @@
 // the hand removed) written as a clip dataset.
 
 #include "bench/command.h"
-#include "bench/support/progress.h"
+#include "bench/cli/progress.h"
 #include "encoder/datasets/clip_dataset.h"
 #include "envs/synth/synth_clip.h"
 

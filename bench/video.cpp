@@ -1,7 +1,7 @@
 // `bench video`: one expert episode as an MP4 file.
 
 #include "bench/command.h"
-#include "bench/support/options.h"
+#include "bench/cli/options.h"
 #include "envs/tasks/registry.h"
 
 #include <opencv2/imgproc.hpp>

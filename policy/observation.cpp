@@ -5,6 +5,14 @@
 
 namespace mb::policy {
 
+void CameraLayout::place(int64_t camera, const float* camera_rows, int64_t rows, float* steps) const {
+  if (camera < 0 || camera >= cameras)
+    throw std::out_of_range("camera layout: camera " + std::to_string(camera) + " of " + std::to_string(cameras));
+  const int64_t dim = embedDim();
+  for (int64_t t = 0; t < rows; ++t)
+    std::copy(camera_rows + t * per_camera, camera_rows + (t + 1) * per_camera, steps + t * dim + camera * per_camera);
+}
+
 int64_t ObservationSpec::inputDim(int64_t embed_dim, int64_t state_dim, int64_t proprio_dim) const {
   return frames * embed_dim + (object_state ? state_dim : 0) + (proprio ? proprio_dim : 0);
 }

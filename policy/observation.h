@@ -1,13 +1,27 @@
 #pragma once
-// What a policy sees: how one input row is composed from frame embeddings, proprioception and
-// privileged state, the same way for demonstrations (training) and rollouts (evaluation).
-// This header does not include libtorch.
+// What a policy sees: how one step's embedding is laid out over the task's cameras, and how one
+// input row is composed from frame embeddings, proprioception and privileged state, the same way
+// for demonstrations (training) and rollouts (evaluation). This header does not include libtorch.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace mb::policy {
+
+/// Where each camera's embedding sits in one step's embedding: the task's cameras in their order
+/// (TaskInfo::cameras), each `per_camera` values long, camera c's at offset c * per_camera.
+struct CameraLayout {
+  int64_t cameras = 1;     ///< cameras rendered per step
+  int64_t per_camera = 0;  ///< the encoder's embedding length
+
+  /// Length of one step's embedding: cameras * per_camera.
+  int64_t embedDim() const { return cameras * per_camera; }
+  /// Copies the embeddings of camera `camera` for `rows` steps (rows x per_camera, row-major) to
+  /// their place in those steps' embeddings `steps` (rows x embedDim(), row-major).
+  /// Throws std::out_of_range unless 0 <= camera < cameras.
+  void place(int64_t camera, const float* camera_rows, int64_t rows, float* steps) const;
+};
 
 /// The parts of a policy input row, in this order: `frames` frame embeddings (oldest first; the
 /// first frame of an episode repeats while there is no earlier one), then the privileged object

@@ -1,7 +1,7 @@
 // The bench executable: bad input gives a clear message and exit status 1; demos are the same
 // for any thread count.
 
-#include "bench/support/demo_file.h"
+#include "bench/demos/demo_file.h"
 #include "bench_process.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The demo file writer and reader: round trip, layout, atomic write, damaged files.
 
-#include "bench/support/demo_file.h"
+#include "bench/demos/demo_file.h"
 
 #include <gtest/gtest.h>
 #include <H5Cpp.h>

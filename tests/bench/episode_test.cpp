@@ -1,6 +1,6 @@
 // The episode runner on a synthetic task (no bodies, no cameras): recording, ordering, threads.
 
-#include "bench/support/episode.h"
+#include "bench/demos/episode.h"
 #include "envs/tasks/registry.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // bench report's rliable statistics, separation table, verdict and bound warnings: the roles of encoder
 // specs and the separation rule directly, then the bench executable on folders of hand-written records.
 
-#include "bench/support/report_analysis.h"
-#include "bench/support/sweep.h"
+#include "bench/analysis/report_analysis.h"
+#include "bench/pipeline/run_record.h"
 #include "bench_process.h"
 
 #include <gtest/gtest.h>

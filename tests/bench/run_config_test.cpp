@@ -1,6 +1,6 @@
 // bench run's config: defaults, file, command-line overrides; bad keys and values name the key.
 
-#include "bench/support/run_config.h"
+#include "bench/pipeline/run_config.h"
 
 #include <gtest/gtest.h>
 

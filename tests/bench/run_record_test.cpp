@@ -1,7 +1,7 @@
 // The run record's JSON round trip: every field written is read back, each one is required, and
 // records from before the schema version still read for their core fields.
 
-#include "bench/support/run_record.h"
+#include "bench/pipeline/run_record.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -96,6 +96,13 @@ TEST(RunRecord, LegacyNewerAndBadRecords) {
   }
   EXPECT_THROW(mb::bench::parseRecord("{\"encoder\": ", "cut.json"), std::runtime_error);
   EXPECT_EQ(mb::bench::runFileStem("no-robot", "mark", 10, 2), "no-robot_mark_d10_s2");
+}
+
+TEST(RunRecord, RecordAndPolicyFilesAreNamedAlike) {
+  EXPECT_EQ(mb::bench::recordPath("out", "resnet18:random@64", "metaworld/drawer-close", "full", "temp", 5, 1),
+            "out/records/resnet18_random_64/metaworld_drawer-close/full_temp_d5_s1.json");
+  EXPECT_EQ(mb::bench::policyPath("out", "resnet18:random@64", "metaworld/drawer-close", "full", "temp", 5, 1),
+            "out/policies/resnet18_random_64/metaworld_drawer-close/full_temp_d5_s1.pt");
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 // redoes nothing finished and gives the same records as an uninterrupted run; same seeds give
 // the same results (whatever the thread count stepping the envs); regress fires on a real drop and not on noise; report aggregates by hand.
 
-#include "bench/support/stats.h"
-#include "bench/support/sweep.h"
+#include "bench/analysis/stats.h"
+#include "bench/pipeline/sweep.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

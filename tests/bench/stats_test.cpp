@@ -1,9 +1,9 @@
 // IQM (scipy trim_mean(x, 0.25) semantics), percentiles, the stratified bootstrap and the binomial
 // drop bound against hand-computed values; rliable's probability of improvement, optimality gap and
-// run-score distribution (bench/support/rliable.h) likewise.
+// run-score distribution (bench/analysis/rliable.h) likewise.
 
-#include "bench/support/rliable.h"
-#include "bench/support/stats.h"
+#include "bench/analysis/rliable.h"
+#include "bench/analysis/stats.h"
 
 #include <gtest/gtest.h>
 

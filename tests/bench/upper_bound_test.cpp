@@ -6,7 +6,7 @@
 // the last bits between CPUs, so the margin is left for that and for binomial noise (at a true
 // 90 %, 13 or fewer of 20 has probability 0.2 %).
 
-#include "bench/support/sweep.h"
+#include "bench/pipeline/sweep.h"
 #include "envs/tasks/registry.h"
 #include "tests/bench/bench_process.h"
 

@@ -9,7 +9,7 @@
 // (its low and high 32 bits, each mapped to [0, n) by a multiply-shift), so results are reproducible
 // for a seed.
 
-#include "bench/support/stats.h"
+#include "bench/analysis/stats.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
 // Expert episodes: one on a Task, or many on several threads with results in episode order.
 
-#include "bench/support/demo_file.h"
+#include "bench/demos/demo_file.h"
 #include "envs/tasks/task.h"
 
 #include <functional>

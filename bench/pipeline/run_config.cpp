@@ -1,4 +1,4 @@
-#include "bench/support/run_config.h"
+#include "bench/pipeline/run_config.h"
 
 #include "envs/physics/sim_state.h"
 #include "envs/renderer/view.h"

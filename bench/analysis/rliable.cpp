@@ -1,4 +1,4 @@
-#include "bench/support/rliable.h"
+#include "bench/analysis/rliable.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "bench/support/progress.h"
+#include "bench/cli/progress.h"
 
 #include <algorithm>
 #include <cmath>

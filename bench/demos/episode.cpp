@@ -1,4 +1,4 @@
-#include "bench/support/episode.h"
+#include "bench/demos/episode.h"
 
 #include "envs/tasks/registry.h"
 

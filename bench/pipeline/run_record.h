@@ -1,6 +1,7 @@
 #pragma once
 // The record of one finished run (`bench run` writes one JSON file per run under
-// RUN_DIR/records/): one struct, its JSON form and its file naming, in one place.
+// RUN_DIR/records/): one struct, its JSON form, its file naming and its reading and writing, in
+// one place.
 
 #include <array>
 #include <cstdint>
@@ -46,5 +47,27 @@ RunRecord parseRecord(const std::string& text, const std::string& path);
 
 /// "VIEW_ABLATION_dDEMOS_sSEED": the stem of a run's record (.json) and saved policy (.pt) files.
 std::string runFileStem(const std::string& view, const std::string& ablation, int demos, int seed);
+
+/// "resnet18:random@64" -> "resnet18_random_64" (letters, digits, '-', '.', '_').
+std::string specStem(const std::string& spec);
+
+/// Path of the record of one run inside `out_dir`: records/specStem(ENCODER)/TASK/runFileStem(...).json
+/// (TASK as fileStem gives it: "metaworld/drawer-close" -> "metaworld_drawer-close").
+std::string recordPath(const std::string& out_dir, const std::string& encoder, const std::string& task,
+                       const std::string& view, const std::string& ablation, int demos, int seed);
+/// Path of the saved policy of one run inside `out_dir`: policies/ENCODER/TASK/runFileStem(...).pt,
+/// named as recordPath names the record.
+std::string policyPath(const std::string& out_dir, const std::string& encoder, const std::string& task,
+                       const std::string& view, const std::string& ablation, int demos, int seed);
+
+/// Reads one record file (parseRecord); throws std::runtime_error naming it and the missing or bad
+/// field.
+RunRecord readRecord(const std::string& path);
+/// Every record under `run_dir`/records, sorted by path; throws std::runtime_error naming a file
+/// that is not a valid record, or the folder when it has no records.
+std::vector<RunRecord> readRecords(const std::string& run_dir);
+
+/// Writes `content` to `path` through `path`.tmp and a rename (creates parent folders).
+void writeFileAtomic(const std::string& path, const std::string& content);
 
 }  // namespace mb::bench

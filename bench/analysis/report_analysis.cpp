@@ -1,6 +1,6 @@
-#include "bench/support/report_analysis.h"
+#include "bench/analysis/report_analysis.h"
 
-#include "bench/support/parallel.h"
+#include "bench/analysis/parallel.h"
 
 #include <cstdio>
 #include <set>

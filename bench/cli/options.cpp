@@ -1,4 +1,4 @@
-#include "bench/support/options.h"
+#include "bench/cli/options.h"
 
 #include "envs/tasks/registry.h"
 

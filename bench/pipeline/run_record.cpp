@@ -1,7 +1,14 @@
-#include "bench/support/run_record.h"
+#include "bench/pipeline/run_record.h"
+
+#include "bench/cli/options.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace mb::bench {
@@ -104,6 +111,72 @@ RunRecord parseRecord(const std::string& text, const std::string& path) {
 
 std::string runFileStem(const std::string& view, const std::string& ablation, int demos, int seed) {
   return view + "_" + ablation + "_d" + std::to_string(demos) + "_s" + std::to_string(seed);
+}
+
+std::string specStem(const std::string& spec) {
+  std::string s;
+  for (char c : spec) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '_') ? c : '_';
+  return s;
+}
+
+namespace {
+namespace fs = std::filesystem;
+
+// OUT_DIR/FOLDER/ENCODER/TASK/STEM.EXTENSION: the one place a run's files are named.
+std::string runPath(const std::string& out_dir, const char* folder, const std::string& encoder,
+                    const std::string& task, const std::string& view, const std::string& ablation, int demos, int seed,
+                    const char* extension) {
+  return (fs::path(out_dir) / folder / specStem(encoder) / fileStem(task) /
+          (runFileStem(view, ablation, demos, seed) + extension))
+      .string();
+}
+}  // namespace
+
+std::string recordPath(const std::string& out_dir, const std::string& encoder, const std::string& task,
+                       const std::string& view, const std::string& ablation, int demos, int seed) {
+  return runPath(out_dir, "records", encoder, task, view, ablation, demos, seed, ".json");
+}
+
+std::string policyPath(const std::string& out_dir, const std::string& encoder, const std::string& task,
+                       const std::string& view, const std::string& ablation, int demos, int seed) {
+  return runPath(out_dir, "policies", encoder, task, view, ablation, demos, seed, ".pt");
+}
+
+RunRecord readRecord(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("record " + path + ": cannot read");
+  std::ostringstream text;
+  text << f.rdbuf();
+  return parseRecord(text.str(), path);
+}
+
+std::vector<RunRecord> readRecords(const std::string& run_dir) {
+  const fs::path dir = fs::path(run_dir) / "records";
+  if (!fs::is_directory(dir)) throw std::runtime_error("run folder " + run_dir + ": no records/ folder");
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw std::runtime_error("run folder " + run_dir + ": no records");
+  std::vector<RunRecord> out;
+  for (const auto& f : files) out.push_back(readRecord(f));
+  return out;
+}
+
+void writeFileAtomic(const std::string& path, const std::string& content) {
+  const fs::path p(path);
+  if (p.has_parent_path()) fs::create_directories(p.parent_path());
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    f << content;
+    f.flush();
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
 }
 
 }  // namespace mb::bench

@@ -1,4 +1,4 @@
-#include "bench/support/demo_file.h"
+#include "bench/demos/demo_file.h"
 
 #include <H5Cpp.h>
 

@@ -4,8 +4,8 @@
 // the separation of each pair, the verdict on motion against the best baseline, and the per-task check
 // of the upper and lower bounds.
 
-#include "bench/support/rliable.h"
-#include "bench/support/sweep.h"
+#include "bench/analysis/rliable.h"
+#include "bench/pipeline/run_record.h"
 
 #include <filesystem>
 #include <map>

@@ -1,0 +1,27 @@
+#pragma once
+// `bench run`'s pipeline as a line of stages over plain data: plan cells (plan.h) -> ensure demos
+// (demo_set.h) -> features (features.h) -> train heads (train.h) -> evaluate (evaluate.h) -> write
+// record (make_record.h, run_record.h); cell.h runs one cell through the last four. Resumable:
+// runs whose record exists are skipped.
+
+#include "bench/pipeline/plan.h"
+#include "bench/pipeline/run_config.h"
+#include "bench/pipeline/run_record.h"
+
+#include <string>
+
+namespace mb::bench {
+
+/// What a sweep did.
+struct SweepSummary {
+  int total = 0;    ///< runs in the sweep
+  int skipped = 0;  ///< records that already existed with the same settings
+  int done = 0;     ///< runs trained and evaluated now
+};
+
+/// Runs every (task, encoder, demos, seed) of `config` into `out_dir`: writes out_dir/config.yaml,
+/// skips runs whose record exists with the same settings hash, and writes each new record
+/// atomically. Throws std::runtime_error naming the record when one exists with other settings.
+SweepSummary runSweep(const RunConfig& config, const std::string& out_dir);
+
+}  // namespace mb::bench
