@@ -1,5 +1,6 @@
 #pragma once
-// Runs the bench executable (MB_BENCH_EXE) as a child process, for tests of the command line.
+// Runs a command (or the bench executable, MB_BENCH_EXE) as a child process, for the tests of
+// command lines: the one process runner of every test folder.
 
 #include <array>
 #include <cstdio>
@@ -8,16 +9,16 @@
 
 namespace mb::testing {
 
-struct BenchRun {
-  int status = -1;     ///< exit status, -1 if it did not exit normally
+/// What a child process did.
+struct ProcessRun {
+  int status = -1;     ///< exit status, -1 if it could not start or did not exit normally
   std::string output;  ///< stdout and stderr together
 };
 
-/// Runs `bench ARGS` through the shell, with `environment` (e.g. "MB_ASSETS=/x ") before it.
-inline BenchRun runBench(const std::string& args, const std::string& environment = "") {
-  const std::string command = environment + "'" + std::string(MB_BENCH_EXE) + "' " + args + " 2>&1";
-  BenchRun run;
-  std::FILE* pipe = popen(command.c_str(), "r");
+/// Runs `command` through /bin/sh with stderr joined to stdout, and waits for it.
+inline ProcessRun runCommand(const std::string& command) {
+  ProcessRun run;
+  std::FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buf;
   size_t n;
@@ -26,5 +27,12 @@ inline BenchRun runBench(const std::string& args, const std::string& environment
   run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
 }
+
+#ifdef MB_BENCH_EXE
+/// Runs `bench ARGS`, with `environment` (e.g. "MB_ASSETS=/x ") before it.
+inline ProcessRun runBench(const std::string& args, const std::string& environment = "") {
+  return runCommand(environment + "'" + std::string(MB_BENCH_EXE) + "' " + args);
+}
+#endif
 
 }  // namespace mb::testing

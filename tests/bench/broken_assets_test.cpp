@@ -1,7 +1,7 @@
 // Broken assets reach the user as a clear error naming the file, with exit status 1: a copy of
 // assets/ with one URDF made malformed or one mesh removed is pointed to by MB_ASSETS.
 
-#include "bench_process.h"
+#include "tests/process.h"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using mb::testing::BenchRun;
+using mb::testing::ProcessRun;
 
-BenchRun benchWithAssets(const fs::path& assets, const std::string& args) {
+ProcessRun benchWithAssets(const fs::path& assets, const std::string& args) {
   return mb::testing::runBench(args, "MB_ASSETS='" + assets.string() + "' ");
 }
 
@@ -34,7 +34,7 @@ class BrokenAssets : public ::testing::Test {
 
 TEST_F(BrokenAssets, MalformedUrdfNamesTheFile) {
   std::ofstream(assets() / "objects" / "drawer.urdf") << "<robot name=\"drawer\"><link name=\"cabinet\">";
-  const BenchRun run = benchWithAssets(assets(), "render --task metaworld/drawer-close --out '" + (dir_ / "out").string() + "'");
+  const ProcessRun run = benchWithAssets(assets(), "render --task metaworld/drawer-close --out '" + (dir_ / "out").string() + "'");
   EXPECT_EQ(run.status, 1) << run.output;
   EXPECT_NE(run.output.find("drawer.urdf"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("invalid URDF"), std::string::npos) << run.output;
@@ -51,7 +51,7 @@ TEST_F(BrokenAssets, MissingMeshNamesTheMesh) {
   const size_t start = at + 10, end = text.find('"', start);
   const std::string mesh = text.substr(start, end - start);
   ASSERT_TRUE(fs::remove(urdf.parent_path() / mesh)) << mesh;
-  const BenchRun run = benchWithAssets(assets(), "demos --task metaworld/drawer-close --episodes 1 --out '" +
+  const ProcessRun run = benchWithAssets(assets(), "demos --task metaworld/drawer-close --episodes 1 --out '" +
                                                 (dir_ / "d.hdf5").string() + "'");
   EXPECT_EQ(run.status, 1) << run.output;
   EXPECT_NE(run.output.find(fs::path(mesh).filename().string()), std::string::npos) << run.output;

@@ -2,7 +2,7 @@
 // for any thread count.
 
 #include "bench/demos/demo_file.h"
-#include "bench_process.h"
+#include "tests/process.h"
 
 #include <gtest/gtest.h>
 
@@ -18,9 +18,9 @@ using namespace mb::bench;
 
 namespace {
 
-using mb::testing::BenchRun;
+using mb::testing::ProcessRun;
 
-BenchRun bench(const std::string& args) { return mb::testing::runBench(args); }
+ProcessRun bench(const std::string& args) { return mb::testing::runBench(args); }
 
 fs::path tempDir(const std::string& name) {
   fs::path dir = fs::temp_directory_path() / ("mb_bench_cli_" + name + "_" + std::to_string(::getpid()));
@@ -30,7 +30,7 @@ fs::path tempDir(const std::string& name) {
 }
 
 bool taskRegistered(const std::string& id) {
-  BenchRun run = bench("tasks --tasks all");
+  ProcessRun run = bench("tasks --tasks all");
   return run.output.find(id + " ") != std::string::npos || run.output.find(id + "\n") != std::string::npos;
 }
 
@@ -46,7 +46,7 @@ const char* kTask = "metaworld/drawer-close";
 
 TEST(BenchCli, HelpOfEverySubcommand) {
   for (const char* sub : {"tasks", "render", "video", "demos", "perf", "perf sim"}) {
-    BenchRun run = bench(std::string(sub) + " --help");
+    ProcessRun run = bench(std::string(sub) + " --help");
     EXPECT_EQ(run.status, 0) << sub << ": " << run.output;
     EXPECT_NE(run.output.find("Usage"), std::string::npos) << sub << ": " << run.output;
   }
@@ -91,7 +91,7 @@ TEST(BenchCli, BadSizeAndCounts) {
 // Values that used to be accepted and then gave a silent wrong result or a late failure.
 TEST(BenchCli, SilentlyWrongValuesAreErrorsUpFront) {
   const fs::path dir = tempDir("silent");
-  const BenchRun negative = bench("demos --task " + std::string(kTask) + " --episodes 1 --seed -1 --out '" +
+  const ProcessRun negative = bench("demos --task " + std::string(kTask) + " --episodes 1 --seed -1 --out '" +
                                   (dir / "d.hdf5").string() + "'");
   EXPECT_NE(negative.status, 0) << negative.output;  // CLI11's validation status
   EXPECT_NE(negative.output.find("--seed"), std::string::npos) << negative.output;
@@ -117,7 +117,7 @@ TEST(BenchCli, DemoCacheOfAnotherImageSizeIsRefused) {
   const std::string common = "run --config ci --tasks " + std::string(kTask) +
                              " --encoder state --set seeds=1 --set eval_episodes=1 --set train_steps=1 --cache '" +
                              (dir / "cache").string() + "'";
-  const BenchRun first = bench(common + " --out '" + (dir / "r48").string() + "'");
+  const ProcessRun first = bench(common + " --out '" + (dir / "r48").string() + "'");
   ASSERT_EQ(first.status, 0) << first.output;
   std::vector<fs::path> made;
   for (const auto& e : fs::directory_iterator(dir / "cache" / "demos")) made.push_back(e.path());
@@ -133,7 +133,7 @@ TEST(BenchCli, DemoCacheOfAnotherImageSizeIsRefused) {
 }
 
 TEST(BenchCli, MissingRequiredOptionIsAnError) {
-  BenchRun run = bench("demos --episodes 1");
+  ProcessRun run = bench("demos --episodes 1");
   EXPECT_NE(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("--task"), std::string::npos) << run.output;
 }
@@ -158,9 +158,9 @@ TEST(BenchCli, DemosIdenticalForAnyThreadCount) {
   fs::path dir = tempDir("threads");
   const std::string one = (dir / "t1.hdf5").string(), two = (dir / "t2.hdf5").string();
   const std::string common = std::string("demos --task ") + kTask + " --episodes 3 --seed 11 --size 64";
-  BenchRun r1 = bench(common + " --threads 1 --out '" + one + "'");
+  ProcessRun r1 = bench(common + " --threads 1 --out '" + one + "'");
   ASSERT_EQ(r1.status, 0) << r1.output;
-  BenchRun r2 = bench(common + " --threads 2 --out '" + two + "'");
+  ProcessRun r2 = bench(common + " --threads 2 --out '" + two + "'");
   ASSERT_EQ(r2.status, 0) << r2.output;
   EXPECT_NE(r1.output.find("of 3 expert episodes succeeded"), std::string::npos) << r1.output;
 

@@ -3,7 +3,7 @@
 
 #include "bench/analysis/report_analysis.h"
 #include "bench/pipeline/run_record.h"
-#include "bench_process.h"
+#include "tests/process.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -109,7 +109,7 @@ TEST_F(Report, SeparationVerdictWarningsProfilesAndGap) {
   runs(run, "resnet18:random", "robosuite/d", 5, {3, 3, 3, 3});
 
   const fs::path out = dir_ / "report";
-  const mb::testing::BenchRun r = mb::testing::runBench("report '" + run.string() + "' --bootstrap 2000 --out '" + out.string() + "'");
+  const mb::testing::ProcessRun r = mb::testing::runBench("report '" + run.string() + "' --bootstrap 2000 --out '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string& o = r.output;
 
@@ -192,7 +192,7 @@ TEST_F(Report, SeparationVerdictWarningsProfilesAndGap) {
   }
 
   // The same records and seed give the same numbers, on one thread as on all.
-  const mb::testing::BenchRun again = mb::testing::runBench("report '" + run.string() + "' --bootstrap 2000 --threads 1 --out '" +
+  const mb::testing::ProcessRun again = mb::testing::runBench("report '" + run.string() + "' --bootstrap 2000 --threads 1 --out '" +
                                                             (dir_ / "again").string() + "'");
   ASSERT_EQ(again.status, 0) << again.output;
   for (const char* f : {"improvement.csv", "separation.csv", "optimality_gap.csv", "profiles.csv", "table1.csv",
@@ -216,7 +216,7 @@ TEST_F(Report, HostileNamesAreQuotedEverywhere) {
     return q + "'";
   };
   const fs::path out = dir_ / "out'q";
-  const mb::testing::BenchRun r =
+  const mb::testing::ProcessRun r =
       mb::testing::runBench("report " + shellQuoted(run.string()) + " --bootstrap 200 --out " + shellQuoted(out.string()));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_FALSE(fs::exists(pwned)) << "a record's encoder name ran a command";
@@ -234,7 +234,7 @@ TEST_F(Report, VerdictCannotSeparateAndSaysWhatIsMissing) {
     runs(close, "state", task, 5, {10, 10, 9, 10});
     runs(close, "resnet18:random", task, 5, {0, 1, 0, 0});
   }
-  const mb::testing::BenchRun r = mb::testing::runBench("report '" + close.string() + "' --bootstrap 2000 --out '" +
+  const mb::testing::ProcessRun r = mb::testing::runBench("report '" + close.string() + "' --bootstrap 2000 --out '" +
                                                         (dir_ / "out1").string() + "'");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(has(r.output, "motion=m.pt vs best baseline vip=v.pt (IQM over All 55.0 % vs 55.0 %): P(motion > vip) = 0.50 ["))
@@ -248,7 +248,7 @@ TEST_F(Report, VerdictCannotSeparateAndSaysWhatIsMissing) {
   const fs::path base = dir_ / "base";
   runs(base, "vip=v.pt", "metaworld/a", 5, {6, 5, 6, 5});
   runs(base, "r3m=r.pt", "metaworld/a", 5, {1, 2, 1, 2});
-  const mb::testing::BenchRun b = mb::testing::runBench("report '" + base.string() + "' --bootstrap 200 --out '" +
+  const mb::testing::ProcessRun b = mb::testing::runBench("report '" + base.string() + "' --bootstrap 200 --out '" +
                                                         (dir_ / "out2").string() + "'");
   ASSERT_EQ(b.status, 0) << b.output;
   EXPECT_TRUE(has(b.output, "(view full, ablation full) no motion method (encoder spec starting with \"motion\") among the "
@@ -262,7 +262,7 @@ TEST_F(Report, VerdictCannotSeparateAndSaysWhatIsMissing) {
   const fs::path nob = dir_ / "nobase";
   runs(nob, "motion=m.pt", "metaworld/a", 5, {6, 5});
   runs(nob, "state", "metaworld/a", 5, {10, 10});
-  const mb::testing::BenchRun n = mb::testing::runBench("report '" + nob.string() + "' --bootstrap 200 --out '" +
+  const mb::testing::ProcessRun n = mb::testing::runBench("report '" + nob.string() + "' --bootstrap 200 --out '" +
                                                         (dir_ / "out3").string() + "'");
   ASSERT_EQ(n.status, 0) << n.output;
   EXPECT_TRUE(has(n.output, "no baseline (encoder spec starting with mocov2, vicreg, vip, r3m or imagenet) among the runs"))

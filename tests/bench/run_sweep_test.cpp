@@ -4,11 +4,11 @@
 
 #include "bench/analysis/stats.h"
 #include "bench/pipeline/sweep.h"
+#include "tests/process.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -25,23 +25,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
+using Result = mb::testing::ProcessRun;
 
-Result bench(const std::string& args) {
-  const std::string command = "'" + std::string(MB_BENCH_EXE) + "' " + args + " 2>&1";
-  Result r;
-  std::FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Result bench(const std::string& args) { return mb::testing::runBench(args); }
 
 std::map<std::string, std::string> readAll(const fs::path& run) {
   std::map<std::string, std::string> out;

@@ -8,7 +8,7 @@
 
 #include "bench/pipeline/sweep.h"
 #include "envs/tasks/registry.h"
-#include "tests/bench/bench_process.h"
+#include "tests/process.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +30,7 @@ TEST_P(UpperBound, StatePolicyClonesTheExpert) {
     if (!isalnum(static_cast<unsigned char>(c))) c = '_';
   const fs::path dir = fs::temp_directory_path() / ("mb_upper_bound_" + stem + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const mb::testing::BenchRun run = mb::testing::runBench(
+  const mb::testing::ProcessRun run = mb::testing::runBench(
       "run --config upper-bound --tasks " + task + " --seeds 1 --set eval_episodes=20 --cache '" +
       (dir / "cache").string() + "' --out '" + (dir / "run").string() + "'");
   ASSERT_EQ(run.status, 0) << run.output;

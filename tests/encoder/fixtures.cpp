@@ -1,5 +1,7 @@
 #include "fixtures.h"
 
+#include "tests/process.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -24,16 +26,9 @@ std::string python() {
 }
 
 int run(const std::string& command, std::string* output) {
-  std::string cmd = command + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buf;
-  std::string out;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  mb::testing::ProcessRun r = mb::testing::runCommand(command);
+  if (output) *output = std::move(r.output);
+  return r.status;
 }
 
 namespace {

@@ -1,6 +1,8 @@
 // bench motion (Figure 7): a motion checkpoint's predictions along an expert rollout are written
 // as a CSV row per policy step and plotted; a checkpoint without its .state head is a clear error.
 
+#include "tests/process.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -13,11 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int run(const std::string& args) {
-  const std::string cmd = std::string("'") + MB_BENCH_EXE + "' " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return mb::testing::runBench(args).status; }
 
 TEST(BenchMotion, PlotsPredictedBesideTrueMotion) {
   const fs::path dir = fs::temp_directory_path() / ("mb_motion_" + std::to_string(::getpid()));

@@ -6,6 +6,7 @@
 #include "encoder/encoder.h"
 #include "encoder/pretrain/pretrain.h"
 #include "envs/synth/synth_clip.h"
+#include "tests/process.h"
 
 #include <gtest/gtest.h>
 
@@ -263,13 +264,9 @@ TEST_F(Pretrain, BadDataIsAnErrorNamingTheFile) {
 }
 
 int runBench(const std::string& args, std::string& output) {
-  const std::string cmd = "'" + std::string(MB_BENCH_EXE) + "' " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[4096];
-  output.clear();
-  while (std::fgets(buf, sizeof buf, p)) output += buf;
-  const int status = pclose(p);
-  return WEXITSTATUS(status);
+  mb::testing::ProcessRun r = mb::testing::runBench(args);
+  output = std::move(r.output);
+  return r.status;
 }
 
 TEST_F(Pretrain, BenchCommandErrorsAndRun) {

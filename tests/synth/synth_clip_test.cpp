@@ -4,6 +4,7 @@
 
 #include "encoder/datasets/clip_dataset.h"
 #include "envs/synth/synth_clip.h"
+#include "tests/process.h"
 
 #include <gtest/gtest.h>
 
@@ -121,9 +122,9 @@ TEST(SynthClip, KeypointsAgreeWithTheRenderedHand) {
 TEST(SynthCommand, WritesADatasetOfAllVerbs) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mb_synth_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  const std::string cmd = std::string("'") + MB_BENCH_EXE + "' synth --clips 8 --frames 4 --size 32 --threads 2 --out '" +
-                          dir.string() + "' > /dev/null 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const mb::testing::ProcessRun run =
+      mb::testing::runBench("synth --clips 8 --frames 4 --size 32 --threads 2 --out '" + dir.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.output;
   const ClipDataset d = ClipDataset::open(dir.string());
   EXPECT_EQ(d.index().clips.size(), 8u);
   EXPECT_EQ(d.index().verbs, synthVerbs());
