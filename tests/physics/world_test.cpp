@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace mb {
 namespace {
 
@@ -75,6 +78,25 @@ TEST(World, ActuatorHoldsTarget) {
   world.setActuatorTarget(1, 1, 0.5);
   world.step(400);
   EXPECT_NEAR(world.jointPosition(1, 2), 0.5, 0.01);
+}
+
+// A limit's solver rows are made only near the limit (world.cpp's NearJointLimit): a free joint
+// sent at 8 rad/s towards a limit 1.5 rad away (+-2.5 rad) must still stop there.
+TEST(World, JointSentFastFromFarStopsAtItsLimit) {
+  auto scene = std::make_shared<Scene>();  // the arm alone, weightless, its motors off
+  scene->bodies.push_back(BodySpec{"arm", testing::makeArm(3)});
+  scene->gravity = 0;
+  for (const double sign : {1.0, -1.0}) {
+    World world(scene);
+    world.setJointPosition(0, 2, sign * 1.0, sign * 8.0);
+    double extreme = 0;
+    for (int s = 0; s < 400; ++s) {
+      world.step(1);
+      extreme = std::max(extreme, sign * world.jointPosition(0, 2));
+    }
+    EXPECT_LT(extreme, 2.5 + 0.02) << "towards " << sign * 2.5;
+    EXPECT_GT(extreme, 2.5 - 0.02) << "towards " << sign * 2.5 << ": the joint never reached its limit";
+  }
 }
 
 TEST(World, StateRoundTripAndDeterminism) {
