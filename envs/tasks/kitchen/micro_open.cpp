@@ -7,7 +7,7 @@ namespace mb {
 namespace {
 const TaskRegistration kRegistration("kitchen/micro-open", [] { return std::make_unique<MicroOpenTask>(); });
 
-/// The hook 5 cm above the bar's centre, pointing 0.8 rad below horizontal; the tcp comes in on a
+/// The hook 6 cm above the bar's centre, pointing 0.8 rad below horizontal; the tcp comes in on a
 /// horizontal line 0.3 rad from the door, from 7 cm out; the pull leads the door by 0.3 rad up to
 /// -1.1 rad (docs/kitchen.md says what else was measured).
 DoorPull pull() {
@@ -15,7 +15,7 @@ DoorPull pull() {
   p.swing_end = -1.1;
   p.lead = 0.3;
   p.pitch = 0.8;
-  p.hook_up = 0.05;
+  p.hook_up = 0.06;
   p.approach = 0.3;
   return p;
 }
@@ -30,6 +30,8 @@ Eigen::VectorXd ikSeed() {
 
 MicroOpenTask::MicroOpenTask()
     : DoorPullTask("kitchen/micro-open", "left_cap2", "microwave", "micro_door", "micro_handle", -1.25, pull(),
-                   ikSeed()) {}
+                   ikSeed()) {
+  info_.revision = 8;  // the hook 1 cm higher than in the kitchen's revision 7: demos cached before differ
+}
 
 }  // namespace mb
