@@ -1,14 +1,18 @@
 """The RoboSuite-style task objects (tools/make_assets.py collects them by `robosuite_objects()`).
 
-Made here from primitives with the sizes of robosuite v1.4.1 (docs/assets.md);
-nothing is copied from the original's files.
+Made here from primitives with the sizes, joints and ranges of robosuite v1.4.1 that
+docs/robosuite.md lists beside ours; nothing is copied from the original's files. The door's two
+files share one frame, robosuite's door object root: the task places both with the same pose.
 """
 
-from assetgen.geometry import num
+from assetgen.geometry import HALF_PI, num
 from assetgen.objects import make_table
-from assetgen.urdf import Link, Robot, box
+from assetgen.urdf import Geom, Joint, Link, Robot, box, cyl, tiny_link
 
-CUBE_RED = (0.90, 0.10, 0.10, 1.0)  # red lift cube
+CUBE_RED = (0.90, 0.10, 0.10, 1.0)     # red lift cube
+DOOR_FRAME = (0.55, 0.42, 0.30, 1.0)   # brown posts
+DOOR_PANEL = (0.85, 0.78, 0.62, 1.0)   # light wood panel
+DOOR_HANDLE = (0.80, 0.80, 0.84, 1.0)  # steel latch and handle
 
 
 def make_cube():
@@ -25,6 +29,70 @@ Frame: at the cube's centre, axes along its edges.""" % num(mass))
 
 
 
+
+def along_y(radius, half, xyz, mat=None):
+    return cyl(radius, 2 * half, xyz, (HALF_PI, 0, 0), mat=mat)
+
+
+def make_door_frame():
+    """The door's fixed frame: two posts (robosuite's door_lock.xml frame body)."""
+    robot = Robot("door_frame", "")
+    mat = robot.material("door_frame", DOOR_FRAME)
+    # robosuite: frame body at root (0, 0.22, 0), yaw -90 deg; posts r 0.03, half length 0.3 at
+    # frame x 0.045 and 0.555, i.e. root y 0.175 (latch side) and -0.335 (hinge side). The latch
+    # side post stands 6 mm further out, at y 0.181: at 0.175 the closed latch's tip would rest
+    # 2 mm inside it (MuJoCo's soft contacts allow that; Bullet pushes the door past closed).
+    posts = [cyl(0.03, 0.6, (0, 0.181, 0)), cyl(0.03, 0.6, (0, -0.335, 0))]
+    robot.link(Link("door_frame", 7.854, [cyl(g.dims[0], g.dims[1], g.xyz, mat=mat) for g in posts], posts))
+    robot.comment = """\
+RoboSuite-style door frame (static), robosuite's door_lock.xml frame body.
+Frame: robosuite's door object root (the door's centre height, z up; the door in the root's y-z
+  plane, its handle side towards root -x). Posts: cylinders radius 0.03, 0.6 high, centred at
+  y 0.181 (latch side; robosuite 0.175) and y -0.335 (hinge side). 7.854 kg. objects/door_robosuite.urdf shares
+  this frame."""
+    return robot
+
+
+def make_door():
+    """The door panel on its hinge and the latch with its handle (robosuite's door_lock.xml)."""
+    robot = Robot("door_robosuite", "")
+    panel_mat = robot.material("door_panel", DOOR_PANEL)
+    steel = robot.material("door_handle", DOOR_HANDLE)
+    robot.link(tiny_link("door_root"))
+    # Door link frame = robosuite's door body frame turned to the hinge: x along the panel away from
+    # the hinge is -x, the panel normal towards the handle side is -y (root -x), z up.
+    panel = box((0.44, 0.04, 0.58), (-0.255, 0, 0))
+    robot.link(Link("door", 2.43455, [box(panel.dims, panel.xyz, mat=panel_mat)], [panel]))
+    robot.joint(Joint("door_hinge", "revolute", "door_root", "door", (0, -0.335, 0), (0, 0, -HALF_PI),
+                      axis=(0, 0, 1), lower=0.0, upper=0.4, effort=100.0, velocity=3.0, damping=0.1))
+    base = along_y(0.025, 0.09375, (0, -0.03125, 0))   # (0, 0.0625, 0) .. (0, -0.125, 0)
+    handle = box((0.15, 0.03, 0.04), (0.075, -0.10, 0))
+    latch = box((0.05, 0.025, 0.0625), (-0.03125, 0.05, 0))
+    tip = cyl(0.025, 0.025, (-0.0625, 0.05, 0))
+    parts = [base, handle, latch, tip]
+    visuals = [Geom(g.kind, g.dims, g.xyz, g.rpy, steel) for g in parts]
+    robot.link(Link("latch", 0.1, visuals, parts))
+    robot.joint(Joint("latch_joint", "revolute", "door", "latch", (-0.43, 0, -0.025), (0, 0, 0),
+                      axis=(0, 1, 0), lower=-1.57, upper=1.57, effort=10.0, velocity=5.0, damping=0.01,
+                      friction=0.1))
+    robot.link(tiny_link("handle"))
+    robot.joint(Joint("handle_joint", "fixed", "latch", "handle", (0.125, -0.10, 0)))
+    robot.comment = """\
+RoboSuite-style door with a latch (robosuite's door_lock.xml door and latch bodies).
+Frame: robosuite's door object root, shared with objects/door_frame.urdf.
+Links: door_root (fixed, no geometry); door (2.43455 kg) on revolute door_hinge at (0, -0.335, 0),
+  axis +z, range 0 .. 0.4 rad (0 closed; positive swings the free end towards root -x, the
+  handle side), damping 0.1 N m s/rad, no friction. In the door frame (x along the panel away
+  from the hinge is -x, y the panel normal with the handle at -y, z up): panel 0.44 x 0.04 x 0.58
+  centred at (-0.255, 0, 0). latch (0.1 kg) on revolute latch_joint at (-0.43, 0, -0.025), axis +y,
+  range +-1.57, friction 0.1 N m: handle base cylinder radius 0.025 along y from y 0.0625 to
+  -0.125; lever 0.15 x 0.03 x 0.04 centred at (0.075, -0.10, 0) (towards the hinge); latch box
+  0.05 x 0.025 x 0.0625 at (-0.03125, 0.05, 0) and tip cylinder radius 0.025 at (-0.0625, 0.05, 0)
+  behind the panel, which hit the latch-side post unless the handle is turned; handle (fixed,
+  no geometry) at (0.125, -0.10, 0), robosuite's handle site."""
+    return robot
+
+
 def robosuite_objects():
     """{relative path under assets/: Robot} of every RoboSuite-style task object made here."""
     return {
@@ -32,5 +100,11 @@ def robosuite_objects():
 RoboSuite-style table (static).
 Frame: origin at the centre of the top surface, z up. Top 0.8 (x) x 0.8 (y) x 0.05; four legs
   0.05 x 0.05 down to z -0.8 (the floor)."""),
+        "objects/table_robosuite_door.urdf": make_table("table_robosuite_door", (0.8, 0.3), 0.05, -0.8, 0.05, """\
+RoboSuite-style table of the door task (static), robosuite's door.py table_full_size.
+Frame: origin at the centre of the top surface, z up. Top 0.8 (x) x 0.3 (y) x 0.05; four legs
+  0.05 x 0.05 down to z -0.8 (the floor)."""),
         "objects/cube.urdf": make_cube(),
+        "objects/door_frame.urdf": make_door_frame(),
+        "objects/door_robosuite.urdf": make_door(),
     }
