@@ -41,6 +41,30 @@ target_link_libraries(bullet64 INTERFACE ${BULLET_BulletDynamics} ${BULLET_Bulle
 
 include_directories(${CMAKE_SOURCE_DIR})
 
+# Sanitizer and fuzzing builds (tools/sanitize configures them in build-asan/).
+# MB_SANITIZE instruments every target with AddressSanitizer and UndefinedBehaviorSanitizer (any
+# undefined behaviour aborts); MB_FUZZ (clang only) adds libFuzzer's coverage to every target and
+# the fuzz targets of tests/fuzz/. Only the libtorch-free parsers and their tests are meant to be
+# built in such a tree.
+option(MB_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies MB_SANITIZE)" OFF)
+if(MB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MB_FUZZ needs clang's libFuzzer: configure with CXX=clang++")
+  endif()
+  set(MB_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(MB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-gline-tables-only)
+  else()
+    add_compile_options(-g1)
+  endif()
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(envs)
 if(EXISTS ${CMAKE_SOURCE_DIR}/encoder/CMakeLists.txt)
   add_subdirectory(encoder)

@@ -26,3 +26,7 @@ endif()
 if(TARGET policy)
   mb_add_tests(policy policy)
 endif()
+# The sanitizer pass (MB_SANITIZE; tools/sanitize): the parsers' tests and fuzz targets without libtorch.
+if(MB_SANITIZE)
+  add_subdirectory(fuzz)
+endif()

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -329,6 +330,9 @@ DemoReader::DemoReader(const std::string& path) : path_(path) {
       H5::Group demo = impl_->data().openGroup("demo_" + std::to_string(k));
       num_samples_.push_back(readIntAttribute<int64_t>(path, demo, where, "num_samples", H5::PredType::NATIVE_INT64));
       seeds_.push_back(readIntAttribute<uint64_t>(path, demo, where, "seed", H5::PredType::NATIVE_UINT64));
+      if (num_samples_.back() < 0 || num_samples_.back() > INT_MAX)
+        throw std::runtime_error("demo file '" + path + "': attribute 'num_samples' of " + where + " is " +
+                                 std::to_string(num_samples_.back()) + " (must be 0.." + std::to_string(INT_MAX) + ")");
       sum += num_samples_.back();
     }
     if (sum != info_.total)
@@ -361,9 +365,12 @@ uint64_t DemoReader::seed(int k) const {
 
 namespace {
 
-// Opens `name` (a path relative to `data`), checks its rank and leading dimension, returns its dims.
+// Opens `name` (a path relative to `data`), checks its rank, its leading dimension and its size
+// (`element_bytes` per entry once read), returns its dims. Deflate, the only filter the writer
+// uses, expands data at most 1032 times, so a dataset claiming more than 1032 bytes per byte of the
+// file (plus 4 KiB) has a damaged header; it is refused before anything is allocated for it.
 H5::DataSet openChecked(const std::string& file, const H5::Group& data, const std::string& name, int rank,
-                        int64_t rows, std::vector<hsize_t>& dims) {
+                        int64_t rows, size_t element_bytes, std::vector<hsize_t>& dims) {
   // Check each level so that a missing group is named precisely.
   std::string sofar;
   size_t pos = 0;
@@ -386,6 +393,16 @@ H5::DataSet openChecked(const std::string& file, const H5::Group& data, const st
   if (static_cast<int64_t>(dims[0]) != rows)
     throw std::runtime_error("demo file '" + file + "': dataset 'data/" + name + "' has " + std::to_string(dims[0]) +
                              " rows, num_samples is " + std::to_string(rows));
+  std::error_code ec;
+  const uintmax_t file_bytes = std::filesystem::file_size(file, ec);
+  const uint64_t limit = (ec ? 0 : static_cast<uint64_t>(file_bytes)) * 1032 + 4096;
+  uint64_t bytes = element_bytes;
+  for (hsize_t d : dims)
+    if (__builtin_mul_overflow(bytes, static_cast<uint64_t>(d), &bytes)) bytes = UINT64_MAX;
+  if (bytes > limit)
+    throw std::runtime_error("demo file '" + file + "': dataset 'data/" + name + "' claims " +
+                             (bytes == UINT64_MAX ? std::string("more than 2^64") : std::to_string(bytes)) +
+                             " bytes, more than a file of " + std::to_string(file_bytes) + " bytes can hold (damaged)");
   return dataset;
 }
 
@@ -393,7 +410,7 @@ template <class Matrix>
 Matrix readMatrix(const std::string& file, const H5::Group& data, const std::string& name, int64_t rows,
                   const H5::PredType& mem_type) {
   std::vector<hsize_t> dims;
-  H5::DataSet dataset = openChecked(file, data, name, 2, rows, dims);
+  H5::DataSet dataset = openChecked(file, data, name, 2, rows, mem_type.getSize(), dims);
   Matrix m(static_cast<Eigen::Index>(dims[0]), static_cast<Eigen::Index>(dims[1]));
   if (m.size() > 0) dataset.read(m.data(), mem_type);
   return m;
@@ -412,8 +429,11 @@ std::vector<cv::Mat> DemoReader::images(int k, const std::string& camera) const 
   const std::string name = "demo_" + std::to_string(k) + "/obs/" + imageDatasetName(camera);
   try {
     std::vector<hsize_t> dims;
-    H5::DataSet dataset = openChecked(path_, impl_->data(), name, 4, n, dims);
+    H5::DataSet dataset = openChecked(path_, impl_->data(), name, 4, n, 1, dims);
     if (dims[3] != 3) throw std::runtime_error("demo file '" + path_ + "': dataset 'data/" + name + "' does not have 3 channels");
+    if (static_cast<uint64_t>(n) * dims[1] > INT_MAX || dims[2] > INT_MAX)
+      throw std::runtime_error("demo file '" + path_ + "': dataset 'data/" + name + "' has frames of " +
+                               std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " px, too large for an image");
     const int h = static_cast<int>(dims[1]), w = static_cast<int>(dims[2]);
     cv::Mat all(static_cast<int>(n) * h, w, CV_8UC3);
     if (!all.empty()) dataset.read(all.data, H5::PredType::NATIVE_UINT8);
@@ -459,11 +479,11 @@ EpisodeRecord DemoReader::episode(int k) const {
     ep.states = readMatrix<RowMatrixd>(path_, impl_->data(), current, n, H5::PredType::NATIVE_DOUBLE);
     std::vector<hsize_t> dims;
     current = demo + "/rewards";
-    H5::DataSet rewards = openChecked(path_, impl_->data(), current, 1, n, dims);
+    H5::DataSet rewards = openChecked(path_, impl_->data(), current, 1, n, sizeof(float), dims);
     ep.rewards.resize(n);
     rewards.read(ep.rewards.data(), H5::PredType::NATIVE_FLOAT);
     current = demo + "/dones";
-    H5::DataSet dones = openChecked(path_, impl_->data(), current, 1, n, dims);
+    H5::DataSet dones = openChecked(path_, impl_->data(), current, 1, n, 1, dims);
     ep.dones.resize(n);
     dones.read(ep.dones.data(), H5::PredType::NATIVE_UINT8);
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
@@ -34,6 +35,9 @@ void writeDataset(H5::H5File& f, const std::string& name, const H5::PredType& ty
   ds.write(data, type);
 }
 
+// Reads dataset `name` of `file`. Deflate, the only filter the writer uses, expands data at most
+// 1032 times, so a dataset claiming more than 1032 bytes per byte of the file (plus 4 KiB), or a
+// dimension above INT_MAX, has a damaged header; it is refused before anything is allocated.
 template <typename T>
 std::vector<T> readDataset(const H5::H5File& f, const std::string& name, const H5::PredType& type,
                            std::vector<hsize_t>& dims, const std::string& file) {
@@ -42,8 +46,18 @@ std::vector<T> readDataset(const H5::H5File& f, const std::string& name, const H
   H5::DataSpace space = ds.getSpace();
   dims.assign(space.getSimpleExtentNdims(), 0);
   space.getSimpleExtentDims(dims.data());
-  hsize_t n = 1;
-  for (hsize_t d : dims) n *= d;
+  std::error_code ec;
+  const uintmax_t file_bytes = fs::file_size(file, ec);
+  const uint64_t limit = (ec ? 0 : static_cast<uint64_t>(file_bytes)) * 1032 + 4096;
+  uint64_t n = 1, bytes = sizeof(T);
+  for (hsize_t d : dims) {
+    if (d > static_cast<hsize_t>(std::numeric_limits<int>::max()))
+      throw std::runtime_error(file + ": dataset '" + name + "' has a dimension of " + std::to_string(d) + " (damaged)");
+    if (__builtin_mul_overflow(bytes, static_cast<uint64_t>(d), &bytes) || bytes > limit)
+      throw std::runtime_error(file + ": dataset '" + name + "' claims more data than a file of " +
+                               std::to_string(file_bytes) + " bytes can hold (damaged)");
+    n *= d;  // at most bytes / sizeof(T)
+  }
   std::vector<T> out(n);
   if (n) ds.read(out.data(), type);
   return out;
@@ -208,7 +222,10 @@ Clip ClipDataset::read(const std::string& id) const {
     c.contact = readDataset<std::uint8_t>(f, "contact", H5::PredType::NATIVE_UINT8, dims, file);
     c.verb = readStringAttr(f, "verb", file);
     c.source = readStringAttr(f, "source", file);
-    c.verb_class = static_cast<int>(readDoubleAttr(f, "verb_class", file));
+    const double verb_class = readDoubleAttr(f, "verb_class", file);
+    if (!(verb_class >= 0 && verb_class <= std::numeric_limits<int>::max()))
+      throw std::runtime_error(file + ": attribute 'verb_class' is " + std::to_string(verb_class) + " (not a class index)");
+    c.verb_class = static_cast<int>(verb_class);
     c.fps = readDoubleAttr(f, "fps", file);
     c.fx = readDoubleAttr(f, "fx", file);
     c.fy = readDoubleAttr(f, "fy", file);
