@@ -27,6 +27,12 @@ constexpr std::size_t kFilesPerBlock = 256;
 
 void run(const EmbedArgs& args) {
   namespace fs = std::filesystem;
+  {  // the output replaces its file only at the end, but never the input it is read from
+    std::error_code same;
+    if (fs::equivalent(args.out, args.images, same) ||
+        fs::path(args.out).lexically_normal() == fs::path(args.images).lexically_normal())
+      throw std::runtime_error("--out " + args.out + " is the --images input; write the features elsewhere");
+  }
   const auto start = std::chrono::steady_clock::now();
   auto enc = args.encoder.make();
   std::optional<FeatureCache> cache;

@@ -1,6 +1,7 @@
 #include "encoder/npy.h"
 
 #include <cstring>
+#include <filesystem>
 #include <regex>
 #include <stdexcept>
 #include <vector>
@@ -28,8 +29,8 @@ std::string npy_header(std::int64_t rows, std::int64_t dim) {
 }  // namespace
 
 NpyWriter::NpyWriter(const std::string& path, std::int64_t dim)
-    : path_(path), out_(path, std::ios::binary | std::ios::trunc), dim_(dim) {
-  if (!out_) throw std::runtime_error("cannot create " + path);
+    : path_(path), tmp_(path + ".tmp"), out_(tmp_, std::ios::binary | std::ios::trunc), dim_(dim) {
+  if (!out_) throw std::runtime_error("cannot create " + tmp_);
   const std::string h = npy_header(0, dim);
   out_.write(h.data(), static_cast<std::streamsize>(h.size()));
 }
@@ -41,12 +42,23 @@ void NpyWriter::append(const Features& f) {
   if (!out_) throw std::runtime_error("write error on " + path_);
 }
 
+NpyWriter::~NpyWriter() {
+  if (closed_) return;
+  out_.close();
+  std::error_code ec;
+  std::filesystem::remove(tmp_, ec);
+}
+
 void NpyWriter::close() {
   const std::string h = npy_header(rows_, dim_);
   out_.seekp(0);
   out_.write(h.data(), static_cast<std::streamsize>(h.size()));
   out_.close();
-  if (!out_) throw std::runtime_error("write error on " + path_);
+  if (!out_) throw std::runtime_error("write error on " + tmp_);
+  std::error_code ec;
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp_ + " to " + path_ + ": " + ec.message());
+  closed_ = true;
 }
 
 void writeNpy(const std::string& path, const Features& f) {

@@ -17,21 +17,28 @@ void writeNpy(const std::string& path, const Features& f);
 Features readNpy(const std::string& path);
 
 /// Writes a float32 .npy file of `dim` columns block of rows by block, so that large outputs need
-/// not be held in memory; the row count goes into the header when the file is closed.
+/// not be held in memory. Rows go to `path`.tmp; close() writes the row count into the header and
+/// renames it to `path`, so a failed or killed writer never leaves a `path` that loads.
 class NpyWriter {
  public:
-  /// Creates `path`; throws std::runtime_error when it cannot be created.
+  /// Creates `path`.tmp; throws std::runtime_error when it cannot be created.
   NpyWriter(const std::string& path, std::int64_t dim);
+  /// Removes `path`.tmp unless close() succeeded.
+  ~NpyWriter();
+  NpyWriter(const NpyWriter&) = delete;
+  NpyWriter& operator=(const NpyWriter&) = delete;
   /// Appends f.rows rows; throws std::runtime_error when f.dim differs from dim or on I/O errors.
   void append(const Features& f);
-  /// Writes the final header and closes; throws std::runtime_error on I/O errors.
+  /// Writes the final header, closes and renames `path`.tmp to `path`; throws std::runtime_error on
+  /// I/O errors.
   void close();
   /// Rows appended so far.
   std::int64_t rows() const { return rows_; }
 
  private:
-  std::string path_;
+  std::string path_, tmp_;
   std::ofstream out_;
+  bool closed_ = false;
   std::int64_t dim_, rows_ = 0;
 };
 

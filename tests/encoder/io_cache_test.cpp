@@ -170,6 +170,19 @@ TEST(BenchEmbed, FolderAndDemonstrationFileGiveTheEncodersFeatures) {
                       &out),
             1);
   EXPECT_NE(out.find("bad_truncated.pth"), std::string::npos) << out;
+  // A failed run leaves no output that loads, and no temporary file.
+  EXPECT_FALSE(std::filesystem::exists(dir.path + "/c.npy"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path + "/c.npy.tmp"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path + "/d.npy"));
+
+  // --out naming the input is refused, and the input stays as it was.
+  const std::string input = dir.path + "/demos.hdf5";
+  std::filesystem::copy_file(fixtures().file("demos.hdf5"), input);
+  const auto size = std::filesystem::file_size(input);
+  EXPECT_EQ(test::run(bench + " --images " + input + " --camera agentview --out " + dir.path + "/./demos.hdf5", &out), 1);
+  EXPECT_NE(out.find("is the --images input"), std::string::npos) << out;
+  EXPECT_EQ(std::filesystem::file_size(input), size);
+  EXPECT_EQ(demoNames(input), (std::vector<std::string>{"demo_0", "demo_5"}));
 }
 
 }  // namespace
