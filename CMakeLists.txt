@@ -41,7 +41,7 @@ target_link_libraries(bullet64 INTERFACE ${BULLET_BulletDynamics} ${BULLET_Bulle
 
 include_directories(${CMAKE_SOURCE_DIR})
 
-# Sanitizer and fuzzing builds (tools/sanitize configures them in build-asan/).
+# Sanitizer and fuzzing builds (tools/sanitize configures them in build-asan/; docs/reliability.md).
 # MB_SANITIZE instruments every target with AddressSanitizer and UndefinedBehaviorSanitizer (any
 # undefined behaviour aborts); MB_FUZZ (clang only) adds libFuzzer's coverage to every target and
 # the fuzz targets of tests/fuzz/. Only the libtorch-free parsers and their tests are meant to be
