@@ -113,6 +113,8 @@ void Clip::validate(const std::string& where) const {
 ClipDataset ClipDataset::create(const std::string& dir, int keypoints, const std::vector<std::string>& verbs) {
   if (keypoints <= 0) throw std::invalid_argument("a clip dataset needs a positive keypoint count");
   if (verbs.empty()) throw std::invalid_argument("a clip dataset needs a verb vocabulary");
+  if (fs::exists(fs::path(dir) / "dataset.json"))
+    throw std::runtime_error(dir + ": already holds a clip dataset (dataset.json); write a new one to another folder");
   fs::create_directories(fs::path(dir) / "clips");
   ClipDataset d;
   d.dir_ = dir;

@@ -44,7 +44,9 @@ class ClipDataset {
   /// Opens the dataset in `dir`; throws std::runtime_error naming dataset.json on a missing or
   /// malformed index.
   static ClipDataset open(const std::string& dir);
-  /// Starts a new dataset in `dir` (created if needed) with `keypoints` points and `verbs`.
+  /// Starts a new dataset in `dir` (created if needed) with `keypoints` points and `verbs`; throws
+  /// std::runtime_error naming the folder when it already holds a dataset (its dataset.json), whose
+  /// index would otherwise be rewritten and its clips orphaned.
   static ClipDataset create(const std::string& dir, int keypoints, const std::vector<std::string>& verbs);
 
   const ClipDatasetIndex& index() const { return index_; }

@@ -207,6 +207,14 @@ TEST(ClipDataset, RoundTripAndDamagedFile) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("c0.h5"), std::string::npos) << e.what();
   }
+  // Starting a new dataset over an existing one is refused; its index keeps its clip.
+  try {
+    ClipDataset::create(dir.string(), 2, {"push", "pull"});
+    FAIL() << "created over an existing dataset";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("already holds a clip dataset"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ClipDataset::open(dir.string()).index().clips.size(), 1u);
   fs::remove_all(dir);
 }
 
