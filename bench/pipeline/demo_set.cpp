@@ -2,6 +2,7 @@
 
 #include "bench/cli/options.h"
 #include "bench/demos/episode.h"
+#include "bench/pipeline/file_lock.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -79,6 +80,9 @@ std::string ensureDemos(const RunConfig& c, const std::string& cache, const Task
                            (c.demo_noise > 0 ? "_noise" + formatG(c.demo_noise) : std::string()) + "_n" +
                            std::to_string(count) + "_r" + std::to_string(info.revision) + ".hdf5";
   const std::string path = (fs::path(cache) / "demos" / name).string();
+  // Sweeps sharing the cache record each file once: the second waits for the first, then reads it.
+  fs::create_directories(fs::path(path).parent_path());
+  const FileLock lock(path + ".lock", true, "demonstrations " + path);
   if (fs::exists(path))
     checkCachedDemos(path, c, info, count);
   else

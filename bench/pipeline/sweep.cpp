@@ -4,6 +4,7 @@
 #include "bench/cli/progress.h"
 #include "bench/pipeline/cell.h"
 #include "bench/pipeline/demo_set.h"
+#include "bench/pipeline/file_lock.h"
 #include "encoder/feature_cache.h"
 #include "envs/tasks/registry.h"
 
@@ -51,6 +52,9 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
   const std::string cache =
       !c.cache.empty() ? c.cache : (fs::absolute(out_dir).lexically_normal().parent_path() / "cache").string();
   fs::create_directories(out_dir);
+  // One sweep per run folder: a second one would overwrite the first one's records and temporaries.
+  const FileLock lock((fs::path(out_dir) / ".lock").string(), false,
+                      "another bench run is writing " + out_dir + "; wait for it to finish or use another --out");
   writeFileAtomic((fs::path(out_dir) / "config.yaml").string(), c.toYaml());
   setRendererThreads(1, true);
 

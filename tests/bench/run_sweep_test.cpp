@@ -3,6 +3,7 @@
 // the same results (whatever the thread count stepping the envs); regress fires on a real drop and not on noise; report aggregates by hand.
 
 #include "bench/analysis/stats.h"
+#include "bench/pipeline/file_lock.h"
 #include "bench/pipeline/sweep.h"
 #include "tests/process.h"
 
@@ -187,6 +188,21 @@ TEST_F(Sweep, EvalEveryKeepsTheBestEvaluation) {
   EXPECT_EQ(f["selection"], "final");
   EXPECT_EQ(f["successes"].get<int>(), over[3][1].get<int>());
   EXPECT_DOUBLE_EQ(f["train_loss_final"].get<double>(), j["train_loss_final"].get<double>());
+}
+
+// One sweep per run folder: while another process holds RUN_DIR/.lock, bench run refuses to start
+// and writes nothing there.
+TEST_F(Sweep, SecondRunOnALockedFolderIsRefused) {
+  fs::create_directories(dir_ / "a");
+  {
+    const mb::bench::FileLock held((dir_ / "a" / ".lock").string(), false, "test");
+    const Result r = bench(args("a"));
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("another bench run is writing"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "a" / "config.yaml"));
+    EXPECT_FALSE(fs::exists(dir_ / "a" / "records"));
+  }
+  EXPECT_NO_THROW(mb::bench::FileLock((dir_ / "a" / ".lock").string(), false, "test")) << "released";
 }
 
 TEST_F(Sweep, BadConfigIsRejectedNamingTheKey) {
