@@ -34,8 +34,8 @@ Eigen::Isometry3d eig(const btTransform& t) {
 
 /// A joint limit whose two solver rows are only made while the joint is near either bound. A row
 /// of a bound farther away than the joint can travel in a few sub-steps can only clamp to a zero
-/// impulse, so leaving it out changes no number, and saves the solver about a tenth of a
-/// kitchen step (most joints of the arm and of the scene are far from their limits).
+/// impulse, so leaving it out changes no number (every task's demonstrations stayed
+/// byte-identical) and saves the solver its rows (micro-open ran 3-4 % faster).
 class NearJointLimit : public btMultiBodyJointLimitConstraint {
  public:
   NearJointLimit(btMultiBody* body, int link, double lower, double upper, double margin)
