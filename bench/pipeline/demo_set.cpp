@@ -81,8 +81,10 @@ std::string ensureDemos(const RunConfig& c, const std::string& cache, const Task
                            std::to_string(count) + "_r" + std::to_string(info.revision) + ".hdf5";
   const std::string path = (fs::path(cache) / "demos" / name).string();
   // Sweeps sharing the cache record each file once: the second waits for the first, then reads it.
-  fs::create_directories(fs::path(path).parent_path());
-  const FileLock lock(path + ".lock", true, "demonstrations " + path);
+  // The locks live in CACHE/locks, so the demos folder holds only demonstration files.
+  const fs::path locks = fs::path(cache) / "locks";
+  fs::create_directories(locks);
+  const FileLock lock((locks / (name + ".lock")).string(), true, "demonstrations " + path);
   if (fs::exists(path))
     checkCachedDemos(path, c, info, count);
   else
