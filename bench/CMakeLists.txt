@@ -3,6 +3,7 @@
 #   bench_demos     expert episodes and the HDF5 demonstration file       (bench/demos/)
 #   bench_pipeline  the sweep's config, stages and records (`bench run`)  (bench/pipeline/)
 #   bench_analysis  IQM, rliable statistics and the report's conclusions  (bench/analysis/)
+#   bench_report    the report's tables, plots and index.html (`bench report`) (bench/report/)
 file(GLOB BENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(bench_cli ${BENCH_CLI_SOURCES})
 target_link_libraries(bench_cli PUBLIC envs_tasks)
@@ -27,10 +28,14 @@ file(GLOB BENCH_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/a
 add_library(bench_analysis ${BENCH_ANALYSIS_SOURCES})
 target_link_libraries(bench_analysis PUBLIC bench_pipeline Threads::Threads)
 
+file(GLOB BENCH_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+add_library(bench_report ${BENCH_REPORT_SOURCES})
+target_link_libraries(bench_report PUBLIC bench_analysis)
+
 # The bench executable: main.cpp plus one file per subcommand (each registers itself).
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bench ${BENCH_SOURCES})
-target_link_libraries(bench PRIVATE envs_tasks bench_cli bench_demos bench_pipeline bench_analysis
+target_link_libraries(bench PRIVATE envs_tasks bench_cli bench_demos bench_pipeline bench_analysis bench_report
   opencv_imgcodecs opencv_videoio)
 if(TARGET encoder)
   target_link_libraries(bench PRIVATE encoder)
