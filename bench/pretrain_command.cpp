@@ -26,6 +26,9 @@ double meanOf(const std::vector<float>& v, std::size_t begin, std::size_t end) {
 
 void run(PretrainArgs& a) {
   a.options.objective = parseObjective(a.objective);
+  // Zero steps would export the random initialization as a trained encoder (and the summary read
+  // the loss of a step that never ran).
+  if (a.options.steps < 1) throw std::invalid_argument("--steps must be at least 1, got " + std::to_string(a.options.steps));
   if (!a.eval_data.empty() && a.options.objective != Objective::motion)
     throw std::invalid_argument("--eval-data needs --objective motion");
   std::unique_ptr<Progress> progress;
@@ -37,6 +40,7 @@ void run(PretrainArgs& a) {
   });
   if (progress) progress->finish();
   const std::size_t n = r.losses.size(), w = std::max<std::size_t>(1, std::min<std::size_t>(10, n / 4));
+  if (n == 0) throw std::runtime_error("pretraining ran no step (" + r.state + ")");
   std::printf("%s: steps %d..%zu in %.1f s (%.2f steps/s); loss mean of first %zu steps %.6g, last %zu steps %.6g\n",
               a.objective.c_str(), r.start_step + 1, n, r.seconds, r.steps_per_second, w, meanOf(r.losses, 0, w), w,
               meanOf(r.losses, n - w, n));

@@ -1,5 +1,7 @@
 #include "encoder/checkpoint.h"
 
+#include "common/input_file.h"
+
 #include <zlib.h>
 
 #include <cstdio>
@@ -15,12 +17,12 @@ namespace {
 
 using TensorMap = std::map<std::string, torch::Tensor>;
 
-std::uint32_t le32(const std::vector<char>& b, std::size_t at) {
+std::uint32_t le32(const std::string& b, std::size_t at) {
   std::uint32_t v;
   std::memcpy(&v, b.data() + at, 4);
   return v;
 }
-std::uint16_t le16(const std::vector<char>& b, std::size_t at) {
+std::uint16_t le16(const std::string& b, std::size_t at) {
   std::uint16_t v;
   std::memcpy(&v, b.data() + at, 2);
   return v;
@@ -37,7 +39,7 @@ struct ZipEntry {
 
 // Reads the zip directory of a torch.save file and checks every record's bounds and CRC-32
 // (torch.save stores records uncompressed), so a truncated or corrupt file is caught before use.
-std::map<std::string, ZipEntry> read_zip(const std::vector<char>& b, const std::string& path) {
+std::map<std::string, ZipEntry> read_zip(const std::string& b, const std::string& path) {
   const std::size_t n = b.size();
   if (n == 0) fail(path, "the file is empty");
   if (n >= 2 && static_cast<unsigned char>(b[0]) == 0x80 && static_cast<unsigned char>(b[1]) <= 5) {
@@ -96,6 +98,10 @@ std::map<std::string, ZipEntry> read_zip(const std::vector<char>& b, const std::
 // --- A pickle reader for torch.save's data.pkl: enough of the pickle machine (protocols 2-4) to
 // rebuild dicts, lists, tuples, scalars and tensors; other Python objects become opaque values.
 
+// Containers nest at most this deep (a state_dict nests 3-5 levels). A deeper pickle (300000
+// nested tuples) is refused: it is no checkpoint, and walking it recursively overflowed the stack.
+constexpr int kMaxNesting = 1000;
+
 struct PyObj;
 using Obj = std::shared_ptr<PyObj>;
 struct PyObj {
@@ -106,6 +112,31 @@ struct PyObj {
   std::vector<Obj> items;                   // List, Tuple; Object: callable, args[, state]
   std::vector<std::pair<Obj, Obj>> dict;    // Dict, in insertion order
   torch::Tensor tensor;
+  int depth = 1;                            // 1 + the deepest child's depth when it was added
+
+  PyObj() = default;
+  PyObj(const PyObj&) = delete;
+  PyObj& operator=(const PyObj&) = delete;
+  // Releases children with a work list, not by recursion: a chain built through the memo
+  // (appending to lists already inside others) can nest deeper than `depth` records.
+  ~PyObj() {
+    std::vector<Obj> work;
+    auto take = [&work](PyObj& o) {
+      for (auto& c : o.items) work.push_back(std::move(c));
+      for (auto& [k, v] : o.dict) {
+        work.push_back(std::move(k));
+        work.push_back(std::move(v));
+      }
+      o.items.clear();
+      o.dict.clear();
+    };
+    take(*this);
+    while (!work.empty()) {
+      Obj o = std::move(work.back());
+      work.pop_back();
+      if (o && o.use_count() == 1) take(*o);
+    }
+  }
 };
 
 const char* kind_name(PyObj::Kind k) {
@@ -121,7 +152,7 @@ Obj make(PyObj::Kind k) {
 
 class Unpickler {
  public:
-  Unpickler(const std::vector<char>& file, const std::map<std::string, ZipEntry>& zip, std::string prefix, std::string path)
+  Unpickler(const std::string& file, const std::map<std::string, ZipEntry>& zip, std::string prefix, std::string path)
       : file_(file), zip_(zip), prefix_(std::move(prefix)), path_(std::move(path)) {
     const ZipEntry& e = zip_.at(prefix_ + "data.pkl");
     p_ = reinterpret_cast<const unsigned char*>(file_.data()) + e.data;
@@ -179,6 +210,7 @@ class Unpickler {
         case 'l': case 't': case 0x91: {                              // LIST, TUPLE, FROZENSET
           auto o = make(op == 't' ? PyObj::Tuple : PyObj::List);
           o->items = pop_mark();
+          nestAll(*o);
           push(o);
           break;
         }
@@ -187,6 +219,7 @@ class Unpickler {
           auto items = pop_mark();
           if (items.size() % 2) bad("odd DICT");
           for (std::size_t k = 0; k < items.size(); k += 2) o->dict.emplace_back(items[k], items[k + 1]);
+          nestAll(*o);
           push(o);
           break;
         }
@@ -196,14 +229,16 @@ class Unpickler {
           auto o = make(PyObj::Tuple);
           o->items.assign(stack_.end() - k, stack_.end());
           stack_.resize(stack_.size() - k);
+          nestAll(*o);
           push(o);
           break;
         }
-        case 'a': { Obj v = pop(); expect(top(), PyObj::List)->items.push_back(v); break; }
+        case 'a': { Obj v = pop(); nest(*expect(top(), PyObj::List), v); top()->items.push_back(v); break; }
         case 'e': case 0x90: {                                        // APPENDS, ADDITEMS
           auto items = pop_mark();
-          auto& l = expect(top(), PyObj::List)->items;
-          l.insert(l.end(), items.begin(), items.end());
+          PyObj& list = *expect(top(), PyObj::List);
+          for (const auto& v : items) nest(list, v);
+          list.items.insert(list.items.end(), items.begin(), items.end());
           break;
         }
         case 's': { Obj v = pop(); Obj k = pop(); set_item(top(), k, v); break; }
@@ -237,12 +272,16 @@ class Unpickler {
           Obj args = pop(), cls = pop();
           auto o = make(PyObj::Object);
           o->items = {cls, args};
+          nestAll(*o);
           push(o);
           break;
         }
         case 'b': {                                                   // BUILD: state is kept for objects only
           Obj state = pop();
-          if (top()->kind == PyObj::Object) top()->items.push_back(state);
+          if (top()->kind == PyObj::Object) {
+            nest(*top(), state);
+            top()->items.push_back(state);
+          }
           break;
         }
         case 'Q': push(persistent(pop())); break;                     // BINPERSID
@@ -276,6 +315,20 @@ class Unpickler {
     return s;
   }
   void push(Obj o) { stack_.push_back(std::move(o)); }
+  // Records that `child` now lies inside `parent`; refuses nesting deeper than kMaxNesting.
+  void nest(PyObj& parent, const Obj& child) const {
+    parent.depth = std::max(parent.depth, child->depth + 1);
+    if (parent.depth > kMaxNesting)
+      fail(path_, "corrupt or hostile pickle: containers nest more than " + std::to_string(kMaxNesting) +
+                      " deep (at byte " + std::to_string(p_ - begin_) + " of data.pkl)");
+  }
+  void nestAll(PyObj& parent) const {
+    for (const auto& c : parent.items) nest(parent, c);
+    for (const auto& [k, v] : parent.dict) {
+      nest(parent, k);
+      nest(parent, v);
+    }
+  }
   void push_int(std::int64_t v) { auto o = make(PyObj::Int); o->i = v; push(o); }
   void push_str(PyObj::Kind k, std::uint64_t len) {
     const unsigned char* d = take(len);
@@ -310,7 +363,12 @@ class Unpickler {
     if (o->kind != k) bad(std::string("expected a ") + kind_name(k) + ", found a " + kind_name(o->kind));
     return o;
   }
-  void set_item(const Obj& d, Obj k, Obj v) { expect(d, PyObj::Dict)->dict.emplace_back(std::move(k), std::move(v)); }
+  void set_item(const Obj& d, Obj k, Obj v) {
+    expect(d, PyObj::Dict);
+    nest(*d, k);
+    nest(*d, v);
+    d->dict.emplace_back(std::move(k), std::move(v));
+  }
 
   static std::int64_t as_int(const Obj& o) { return o->kind == PyObj::Int || o->kind == PyObj::Bool ? o->i : -1; }
 
@@ -325,6 +383,7 @@ class Unpickler {
           d->dict.emplace_back(kv->items[0], kv->items[1]);
         }
       }
+      nestAll(*d);
       return d;
     }
     if (fn->kind == PyObj::Global && fn->s == "torch._utils._rebuild_tensor_v2") {
@@ -342,7 +401,9 @@ class Unpickler {
       for (std::size_t k = 0; k < size.size(); ++k) {
         if (size[k] < 0 || stride[k] < 0) bad("bad tensor geometry");
         if (size[k] == 0) empty = true;
-        last += (size[k] - 1) * stride[k];
+        std::int64_t span = 0;  // overflow-checked: sizes and strides come from the file
+        if (size[k] > 0 && (__builtin_mul_overflow(size[k] - 1, stride[k], &span) || __builtin_add_overflow(last, span, &last)))
+          bad("tensor runs past its storage");
       }
       if (!empty && last >= storage.numel()) bad("tensor runs past its storage");
       auto o = make(PyObj::Tensor);
@@ -357,6 +418,7 @@ class Unpickler {
     }
     auto o = make(PyObj::Object);
     o->items = {fn, args};
+    nestAll(*o);
     return o;
   }
 
@@ -381,7 +443,7 @@ class Unpickler {
     const auto rec = zip_.find(prefix_ + "data/" + key);
     if (rec == zip_.end()) fail(path_, "tensor data record " + prefix_ + "data/" + key + " is missing");
     const std::size_t elem = c10::elementSize(type->second);
-    if (numel < 0 || rec->second.size < static_cast<std::size_t>(numel) * elem) {
+    if (numel < 0 || static_cast<std::uint64_t>(numel) > rec->second.size / elem) {
       fail(path_, "tensor data record " + key + " is shorter than its " + std::to_string(numel) + " elements");
     }
     auto o = make(PyObj::Tensor);
@@ -391,7 +453,7 @@ class Unpickler {
     return o;
   }
 
-  const std::vector<char>& file_;
+  const std::string& file_;
   const std::map<std::string, ZipEntry>& zip_;
   std::string prefix_, path_;
   const unsigned char *p_, *end_, *begin_;
@@ -446,10 +508,9 @@ Obj entry(const Obj& root, const std::string& key, const std::string& path, cons
 
 // Reads and unpickles a torch.save file.
 Obj read_torch_save(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open the file");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) fail(path, "read error");
+  // A folder or device named as the checkpoint is refused before reading; the zip format's
+  // offsets are 32-bit, so no checkpoint this reader accepts is over 4 GiB.
+  const std::string bytes = readFileBytes(path, "checkpoint");
   const auto zip = read_zip(bytes, path);
   std::string prefix;
   bool found = false;

@@ -1,8 +1,9 @@
 #include "encoder/image_io.h"
 
+#include "common/image_file.h"
+
 #include <H5Cpp.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -41,8 +42,7 @@ static cv::Mat resize_mat(const cv::Mat& src, int size) {
 Images loadImageFiles(const std::vector<std::string>& files, int size) {
   Images out;
   for (const auto& f : files) {
-    cv::Mat bgr = cv::imread(f, cv::IMREAD_COLOR);
-    if (bgr.empty()) throw std::runtime_error("image " + f + ": cannot be decoded as PNG/JPEG");
+    const cv::Mat bgr = readImageFile(f, "image");
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
     if (size > 0) rgb = resize_mat(rgb, size);

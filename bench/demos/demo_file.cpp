@@ -1,5 +1,7 @@
 #include "bench/demos/demo_file.h"
 
+#include "common/temp_file.h"
+
 #include <H5Cpp.h>
 
 #include <algorithm>
@@ -24,10 +26,30 @@ struct QuietHdf5 {
 };
 void quiet() { static QuietHdf5 once; }
 
+// The operating system's reason recorded on HDF5's error stack ("File too large", "No space left
+// on device"), or "" when the failure was not a system call's.
+std::string systemReason() {
+  std::string reason;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned, const H5E_error2_t* err, void* out) -> herr_t {
+        const std::string desc = err->desc ? err->desc : "";
+        const std::string key = "error message = '";
+        const auto at = desc.find(key);
+        auto& r = *static_cast<std::string*>(out);
+        if (r.empty() && at != std::string::npos) r = desc.substr(at + key.size(), desc.find('\'', at + key.size()) - at - key.size());
+        return 0;
+      },
+      &reason);
+  return reason;
+}
+
 std::string h5message(const H5::Exception& e) {
   std::string detail = e.getDetailMsg();
   std::string func = e.getFuncName();
-  return func.empty() ? detail : func + ": " + detail;
+  const std::string reason = systemReason();
+  const bool known = reason.empty() || detail.find(reason) != std::string::npos;
+  return (func.empty() ? detail : func + ": " + detail) + (known ? "" : " (" + reason + ")");
 }
 
 // ---- writing helpers ----
@@ -69,7 +91,6 @@ H5::Group createGroupAt(hid_t parent, const std::string& name) {
 }
 
 H5::Group createGroup(const H5::Group& parent, const std::string& name) { return createGroupAt(parent.getId(), name); }
-H5::Group createRootGroup(H5::H5File& file, const std::string& name) { return createGroupAt(file.getId(), name); }
 
 template <class T>
 void writeDataset(H5::Group& group, const char* name, const H5::PredType& file_type, const H5::PredType& mem_type,
@@ -79,6 +100,7 @@ void writeDataset(H5::Group& group, const char* name, const H5::PredType& file_t
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;
   if (count > 0) dataset.write(values, mem_type);
+  dataset.close();  // here, so that a failure throws (a destructor would only print it)
 }
 
 // ---- reading helpers ----
@@ -89,9 +111,63 @@ bool hasAttribute(const H5::H5Object& object, const char* name) { return object.
 
 // ============================== writer ==============================
 
+// The file is built in memory by HDF5's core driver and written out by the writer itself. With
+// HDF5 writing to disk, a write that failed (a full disk) left its metadata cache half flushed:
+// closing the file, or HDF5's own clean-up at exit, then crashed (SIGSEGV in H5F__close, exit
+// 139) and the temporary file stayed. In memory nothing of HDF5's can fail for lack of disk; the
+// bytes are the same. The file is held by its C id and closed exactly once.
+hid_t createMemoryFile(const std::string& name) {
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_core(fapl, 1 << 20, false);  // grows in steps of 1 MiB, no backing file
+  const hid_t id = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (id < 0) throw H5::FileIException("H5Fcreate", "cannot create the file in memory");
+  return id;
+}
+
+// The root group "data" of a new file; closes the file when it cannot be created.
+H5::Group createDataGroup(hid_t file) {
+  try {
+    return createGroupAt(file, "data");
+  } catch (...) {
+    H5Fclose(file);
+    throw;
+  }
+}
+
 struct DemoWriter::Impl {
-  explicit Impl(const std::string& path) : file(path, H5F_ACC_TRUNC), data(createRootGroup(file, "data")) {}
-  H5::H5File file;
+  explicit Impl(const std::string& final_path)
+      : temp(final_path), file(createMemoryFile(temp.path())), data(createDataGroup(file)) {}
+  ~Impl() {
+    try {
+      data.close();
+    } catch (const H5::Exception&) {
+    }
+    if (file >= 0) H5Fclose(file);
+  }
+  /// Closes the HDF5 file and writes its bytes to the temporary file, then renames it over the final
+  /// path; throws std::runtime_error naming the file and the reason ("No space left on device").
+  void commit(const std::string& where) {
+    std::vector<char> image;
+    try {
+      data.close();
+      if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw H5::FileIException("H5Fflush", "cannot flush the file");
+      const ssize_t size = H5Fget_file_image(file, nullptr, 0);
+      if (size < 0) throw H5::FileIException("H5Fget_file_image", "cannot get the file's bytes");
+      image.resize(static_cast<std::size_t>(size));
+      if (H5Fget_file_image(file, image.data(), image.size()) != size)
+        throw H5::FileIException("H5Fget_file_image", "cannot get the file's bytes");
+    } catch (const H5::Exception& e) {
+      throw std::runtime_error(where + "cannot finish: " + h5message(e));
+    }
+    H5Fclose(file);
+    file = -1;
+    if (!writeAll(temp.fd(), image.data(), image.size()) || !temp.closeFd())
+      throw std::runtime_error(where + "cannot write " + temp.path() + " (removed): " + std::strerror(errno));
+    temp.commit();
+  }
+  TempFile temp;
+  hid_t file = -1;
   H5::Group data;
   // Shapes fixed by the first episode.
   bool have_shape = false;
@@ -102,7 +178,6 @@ struct DemoWriter::Impl {
 DemoWriter::DemoWriter(std::string path, DemoFileInfo info) : path_(std::move(path)), info_(std::move(info)) {
   quiet();
   if (path_.empty()) throw std::invalid_argument("demo file: empty output path");
-  const std::string tmp = tempPath();
   std::error_code ec;
   fs::path parent = fs::path(path_).parent_path();
   if (!parent.empty() && !fs::exists(parent, ec)) {
@@ -110,37 +185,21 @@ DemoWriter::DemoWriter(std::string path, DemoFileInfo info) : path_(std::move(pa
     if (ec) throw std::runtime_error("cannot create directory '" + parent.string() + "' for '" + path_ + "': " + ec.message());
   }
   if (fs::is_directory(path_, ec)) throw std::runtime_error("cannot write '" + path_ + "': it is a directory");
-  // Probe with stdio first for a readable errno message.
-  if (std::FILE* probe = std::fopen(tmp.c_str(), "wb")) {
-    std::fclose(probe);
-  } else {
-    throw std::runtime_error("cannot write '" + tmp + "': " + std::strerror(errno));
-  }
   try {
-    impl_ = std::make_unique<Impl>(tmp);
+    impl_ = std::make_unique<Impl>(path_);  // creates the temporary file; throws naming it
     writeStringAttribute(impl_->data, "env", info_.env);
     writeStringAttribute(impl_->data, "view", info_.view);
     writeInt64Attribute(impl_->data, "marker", info_.marker ? 1 : 0);
     writeStringAttribute(impl_->data, "env_args", info_.env_args);
   } catch (const H5::Exception& e) {
     impl_.reset();
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot create HDF5 file '" + tmp + "': " + h5message(e));
+    throw std::runtime_error("cannot create HDF5 file for '" + path_ + "': " + h5message(e));
   }
 }
 
-DemoWriter::~DemoWriter() {
-  if (committed_) return;
-  if (impl_) {
-    try {
-      impl_->data.close();
-      impl_->file.close();
-    } catch (...) {
-    }
-    impl_.reset();
-  }
-  std::remove(tempPath().c_str());
-}
+DemoWriter::~DemoWriter() = default;  // Impl removes the temporary file unless committed
+
+std::string DemoWriter::tempPath() const { return impl_ ? impl_->temp.path() : ""; }
 
 void DemoWriter::add(const EpisodeRecord& ep) {
   if (committed_) throw std::logic_error("demo file '" + path_ + "': add() after commit()");
@@ -207,6 +266,7 @@ void DemoWriter::add(const EpisodeRecord& ep) {
         file_space.selectHyperslab(H5S_SELECT_SET, chunk, start);
         dataset.write(frame.data, H5::PredType::NATIVE_UINT8, memory, file_space);
       }
+      dataset.close();
     }
     writeDataset(obs, "proprio", H5::PredType::IEEE_F32LE, H5::PredType::NATIVE_FLOAT, ep.proprio.data(),
                  {hn, static_cast<hsize_t>(ep.proprio.cols())});
@@ -218,9 +278,11 @@ void DemoWriter::add(const EpisodeRecord& ep) {
     writeDataset(demo, "dones", H5::PredType::STD_U8LE, H5::PredType::NATIVE_UINT8, ep.dones.data(), {hn});
     writeDataset(demo, "states", H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE, ep.states.data(),
                  {hn, static_cast<hsize_t>(ep.states.cols())});
+    obs.close();
+    demo.close();
   } catch (const H5::Exception& e) {
     failed_ = true;
-    throw std::runtime_error("cannot write data/" + name + " to '" + tempPath() + "': " + h5message(e));
+    throw std::runtime_error("demo file '" + path_ + "': cannot write data/" + name + ": " + h5message(e));
   }
   if (!im.have_shape) {
     im.have_shape = true;
@@ -237,23 +299,20 @@ void DemoWriter::add(const EpisodeRecord& ep) {
 void DemoWriter::commit() {
   if (committed_) return;
   if (failed_ || !impl_) throw std::runtime_error("demo file '" + path_ + "': an earlier write failed; not committed");
-  const std::string tmp = tempPath();
   try {
     writeInt64Attribute(impl_->data, "total", samples_);
-    impl_->data.close();
-    impl_->file.flush(H5F_SCOPE_GLOBAL);
-    impl_->file.close();
   } catch (const H5::Exception& e) {
     failed_ = true;
-    throw std::runtime_error("cannot finish '" + tmp + "': " + h5message(e));
+    throw std::runtime_error("demo file '" + path_ + "': cannot finish: " + h5message(e));
+  }
+  try {
+    impl_->commit("demo file '" + path_ + "': ");
+  } catch (...) {
+    failed_ = true;
+    impl_.reset();  // removes the temporary file
+    throw;
   }
   impl_.reset();
-  std::error_code ec;
-  fs::rename(tmp, path_, ec);
-  if (ec) {
-    failed_ = true;
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path_ + "': " + ec.message());
-  }
   committed_ = true;
 }
 

@@ -13,7 +13,8 @@
 //     states                   (N, D) float64, SimState::flatten() before each step
 //
 // Row t holds the observation and state before step t, the action taken at step t and the
-// reward it earned. The writer writes FILE.tmp and renames it to FILE on commit(), so nothing
+// reward it earned. The writer builds the file in memory, writes it to its own temporary file
+// FILE.tmp.<pid>.<n> (created exclusively) on commit() and renames that to FILE, so nothing
 // half-written ever carries the final name and an existing FILE is only replaced on success.
 
 #include <Eigen/Core>
@@ -57,10 +58,10 @@ std::string imageDatasetName(const std::string& camera);
 
 class DemoWriter {
  public:
-  /// Creates `path`.tmp (and missing parent directories); throws std::runtime_error naming the
-  /// file if it cannot be created.
+  /// Creates the temporary file beside `path` (and missing parent directories); throws
+  /// std::runtime_error naming the file if it cannot be created.
   DemoWriter(std::string path, DemoFileInfo info);
-  /// Without a successful commit(), closes and deletes the temporary file; `path` is untouched.
+  /// Without a successful commit(), deletes the temporary file; `path` is untouched.
   ~DemoWriter();
   DemoWriter(const DemoWriter&) = delete;
   DemoWriter& operator=(const DemoWriter&) = delete;
@@ -70,13 +71,15 @@ class DemoWriter {
   /// writing anything. Throws std::runtime_error if writing fails; the writer is then failed and
   /// commit() throws too.
   void add(const EpisodeRecord& episode);
-  /// Writes `total`, closes the file and renames it to the final path.
+  /// Writes `total`, writes the file to its temporary file and renames that to the final path;
+  /// throws std::runtime_error naming the file and the reason (a full disk), the temporary file removed.
   void commit();
 
   int episodes() const { return episodes_; }
   int64_t samples() const { return samples_; }
   const std::string& path() const { return path_; }
-  std::string tempPath() const { return path_ + ".tmp"; }
+  /// The temporary file (PATH.tmp.<pid>.<n>), "" after commit() or a failure.
+  std::string tempPath() const;
 
  private:
   struct Impl;

@@ -1,9 +1,11 @@
 #include "encoder/datasets/epic_import.h"
 
 #include "encoder/datasets/clip_dataset.h"
+#include "common/image_file.h"
+#include "common/input_file.h"
+#include "common/parse_number.h"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -47,6 +49,10 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
 
 namespace {
 
+// The largest verb class accepted (EPIC-KITCHENS-100 has 97 verb classes); a class of 2^31-1
+// asked for a vocabulary of 2^31 names ("cannot create std::vector larger than max_size()").
+constexpr std::int64_t kMaxVerbClass = 65535;
+
 struct Segment {
   int line = 0;
   std::string narration_id, participant, video, verb;
@@ -61,8 +67,7 @@ std::string frameName(int index, const char* ext) {
 
 cv::Mat readFrame(const fs::path& file, int size) {
   if (!fs::is_regular_file(file)) throw std::runtime_error(file.string() + ": frame not found");
-  cv::Mat bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
-  if (bgr.empty()) throw std::runtime_error(file.string() + ": cannot decode the image");
+  cv::Mat bgr = readImageFile(file.string(), "frame");
   if (size > 0 && (bgr.cols != size || bgr.rows != size))
     cv::resize(bgr, bgr, cv::Size(size, size), 0, 0, size < bgr.cols ? cv::INTER_AREA : cv::INTER_LINEAR);
   cv::Mat rgb;
@@ -72,8 +77,10 @@ cv::Mat readFrame(const fs::path& file, int size) {
 
 /// Reads one frame's hand result: fills K x 3 points (NaN without a hand) and returns contact.
 bool readHands(const fs::path& file, int keypoints, float* points) {
+  if (!fs::exists(file)) throw std::runtime_error(file.string() + ": hand result not found");
+  requireRegularFile(file.string(), "hand result");
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": hand result not found");
+  if (!in) throw std::runtime_error(file.string() + ": hand result cannot be opened");
   nlohmann::json j;
   try {
     in >> j;
@@ -110,8 +117,9 @@ bool readHands(const fs::path& file, int keypoints, float* points) {
 
 int importEpicKitchens(const EpicImportOptions& o) {
   const std::string& csv = o.annotations_csv;
+  requireRegularFile(csv, "annotations file");
   std::ifstream in(csv);
-  if (!in) throw std::runtime_error(csv + ": annotations file not found");
+  if (!in) throw std::runtime_error(csv + ": annotations file cannot be opened");
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(csv + ": empty file");
   const std::vector<std::string> header = splitCsvLine(line);
@@ -138,15 +146,11 @@ int importEpicKitchens(const EpicImportOptions& o) {
     s.participant = f[c_p];
     s.video = f[c_v];
     s.verb = f[c_verb];
-    try {
-      s.start = std::stoi(f[c_start]);
-      s.stop = std::stoi(f[c_stop]);
-      s.verb_class = std::stoi(f[c_class]);
-    } catch (const std::exception&) {
-      throw std::runtime_error(where + ": start_frame, stop_frame and verb_class must be integers");
-    }
-    if (s.start < 1 || s.stop < s.start) throw std::runtime_error(where + ": bad frame range " + f[c_start] + ".." + f[c_stop]);
-    if (s.verb_class < 0) throw std::runtime_error(where + ": verb_class " + f[c_class] + " is negative");
+    // Frame numbers are 10-digit file names; the vocabulary is allocated up to the largest class.
+    s.start = static_cast<int>(parseInteger(f[c_start], 1, 2147483647, "start_frame", where));
+    s.stop = static_cast<int>(parseInteger(f[c_stop], 1, 2147483647, "stop_frame", where));
+    if (s.stop < s.start) throw std::runtime_error(where + ": bad frame range " + f[c_start] + ".." + f[c_stop]);
+    s.verb_class = static_cast<int>(parseInteger(f[c_class], 0, kMaxVerbClass, "verb_class", where));
     // The narration id names the clip's files: a path ("../x", "/tmp/x") or a repeated id would
     // write outside the dataset or over another clip.
     const bool plain = !s.narration_id.empty() && s.narration_id != "." && s.narration_id != ".." &&

@@ -58,8 +58,7 @@ TEST(BenchCli, UnknownTaskId) {
   EXPECT_FAILS_WITH(bench("render --task nosuch/task --out '" + dir.string() + "'"), "nosuch/task");
   EXPECT_FAILS_WITH(bench("video --task nosuch/task --out '" + (dir / "v.mp4").string() + "'"), "nosuch/task");
   EXPECT_FAILS_WITH(bench("perf sim --tasks nosuch/task --steps 1"), "nosuch/task");
-  EXPECT_FALSE(fs::exists(dir / "d.hdf5"));
-  EXPECT_FALSE(fs::exists(dir / "d.hdf5.tmp"));
+  EXPECT_TRUE(fs::is_empty(dir)) << "an output or temporary file was written";
   fs::remove_all(dir);
 }
 

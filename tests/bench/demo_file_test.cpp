@@ -15,6 +15,13 @@ using namespace mb::bench;
 
 namespace {
 
+// Entries of a folder (the file and any temporary file left beside it).
+int filesIn(const fs::path& dir) {
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  return n;
+}
+
 fs::path tempDir(const std::string& name) {
   fs::path dir = fs::temp_directory_path() / ("mb_bench_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -121,7 +128,7 @@ TEST(DemoFile, RoundTrip) {
     EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE | H5F_OBJ_DATASET | H5F_OBJ_GROUP | H5F_OBJ_ATTR), 0);
   }
   EXPECT_TRUE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_EQ(filesIn(dir), 1) << "a temporary file was left";
 
   DemoReader reader(path);
   EXPECT_EQ(reader.info().env, "metaworld/drawer-close");
@@ -224,12 +231,34 @@ TEST(DemoFile, AbandonedWriteLeavesNoFile) {
   {
     DemoWriter writer(path, syntheticInfo());
     writer.add(syntheticEpisode(1, 3));
-    EXPECT_TRUE(fs::exists(path + ".tmp"));
+    EXPECT_TRUE(fs::exists(writer.tempPath())) << writer.tempPath();
+    EXPECT_NE(writer.tempPath().find(path + ".tmp." + std::to_string(::getpid()) + "."), std::string::npos);
     EXPECT_FALSE(fs::exists(path));
     // No commit: as when an exception leaves the command.
   }
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_EQ(filesIn(dir), 0) << "the temporary file was left";
+  fs::remove_all(dir);
+}
+
+// Two writers of one file (two `bench demos --out F` at once) each have their own temporary file,
+// created exclusively: neither truncates nor deletes the other's, and the last commit wins whole.
+TEST(DemoFile, WritersOfOneFileHaveTheirOwnTemporaryFiles) {
+  fs::path dir = tempDir("two");
+  std::string path = (dir / "demos.hdf5").string();
+  {
+    DemoWriter a(path, syntheticInfo()), b(path, syntheticInfo());
+    EXPECT_NE(a.tempPath(), b.tempPath());
+    a.add(syntheticEpisode(1, 3));
+    b.add(syntheticEpisode(2, 4));
+    b.add(syntheticEpisode(3, 2));
+    a.commit();
+    EXPECT_EQ(DemoReader(path).numEpisodes(), 1);
+    EXPECT_TRUE(fs::exists(b.tempPath()));
+    b.commit();
+  }
+  EXPECT_EQ(DemoReader(path).numEpisodes(), 2);
+  EXPECT_EQ(filesIn(dir), 1);
   fs::remove_all(dir);
 }
 
@@ -254,7 +283,7 @@ TEST(DemoFile, FailedWriteKeepsExistingFile) {
     throw std::runtime_error("simulated failure before commit");
   } catch (const std::runtime_error&) {
   }
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_EQ(filesIn(dir), 1) << "a temporary file was left";
   ASSERT_TRUE(fs::exists(path));
   EXPECT_EQ(fs::file_size(path), size_before);
   DemoReader reader(path);

@@ -133,7 +133,7 @@ TEST_F(EpicFixture, UnknownVerbNamesTheCsvLine) {
 }
 
 // Rows that would write outside the dataset, over another clip, or index a verb table with a
-// negative class are errors naming the CSV line.
+// negative or huge class, and numbers that are no numbers, are errors naming the CSV line and field.
 TEST_F(EpicFixture, HostileRowsNameTheCsvLine) {
   const std::string header = [&] {
     std::ifstream in(root_ / "train.csv");
@@ -159,8 +159,31 @@ TEST_F(EpicFixture, HostileRowsNameTheCsvLine) {
   EXPECT_NE(e.find("repeats line 2"), std::string::npos) << e;
   withSecondRow("P01_01_1,P01,P01_01,00:00:02.00,00:00:02.00,00:00:03.00,7,12,take cup,take,-4,cup,13,\"['cup']\",[13]");
   e = errorOf(options());
-  EXPECT_NE(e.find("verb_class -4 is negative"), std::string::npos) << e;
+  EXPECT_NE(e.find("verb_class '-4' is outside 0..65535"), std::string::npos) << e;
+  // A class of 2^31-1 asked for a vocabulary of 2^31 names; text after the number was ignored.
+  for (const std::string bad : {"2147483647", "99999999999", "3x", "", "1e3"}) {
+    withSecondRow("P01_01_1,P01,P01_01,00:00:02.00,00:00:02.00,00:00:03.00,7,12,take cup,take," + bad +
+                  ",cup,13,\"['cup']\",[13]");
+    e = errorOf(options());
+    EXPECT_NE(e.find("train.csv:3: verb_class '" + bad + "'"), std::string::npos) << e;
+  }
+  withSecondRow("P01_01_1,P01,P01_01,00:00:02.00,00:00:02.00,00:00:03.00,7,4294967296,take cup,take,0,cup,13,\"['cup']\",[13]");
+  e = errorOf(options());
+  EXPECT_NE(e.find("train.csv:3: stop_frame '4294967296' is outside 1..2147483647"), std::string::npos) << e;
   EXPECT_FALSE(fs::exists(root_ / "out" / "dataset.json")) << "a dataset was written from a bad CSV";
+}
+
+// A folder named as the CSV or as a hand result was read as a stream ("basic_filebuf::underflow").
+TEST_F(EpicFixture, FolderForAFileIsAnErrorNamingIt) {
+  EpicImportOptions o = options();
+  o.annotations_csv = (root_ / "rgb").string();
+  std::string e = errorOf(o);
+  EXPECT_NE(e.find("annotations file " + o.annotations_csv + ": is a folder"), std::string::npos) << e;
+  const fs::path hand = root_ / "hands" / "P01" / "P01_01" / frameName(3, "json");
+  fs::remove(hand);
+  fs::create_directory(hand);
+  e = errorOf(options());
+  EXPECT_NE(e.find("hand result " + hand.string() + ": is a folder"), std::string::npos) << e;
 }
 
 TEST_F(EpicFixture, MissingColumnIsAnError) {

@@ -142,7 +142,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"nan_weights", "imagenet", "bad_nan.pth", {"conv1.weight", "non-finite"}},
                       BadCase{"inf_bn_statistic", "imagenet", "bad_inf_bn.pth", {"layer2.1.bn1.running_var", "non-finite"}},
                       BadCase{"negative_variance", "imagenet", "bad_negative_var.pth", {"layer3.0.bn2.running_var", "negative"}},
-                      BadCase{"no_such_file", "imagenet", "does_not_exist.pth", {"cannot open"}},
+                      BadCase{"no_such_file", "imagenet", "does_not_exist.pth", {"no such file"}},
                       BadCase{"wrong_wrapper", "vip", "r3m.pth", {"'vip'", "'r3m'"}},
                       BadCase{"vip_without_head", "vip", "imagenet18.pth", {"'vip'"}},
                       BadCase{"motion_tag", "motion", "vicreg.pth", {"'format'"}},

@@ -129,6 +129,51 @@ TEST(ImageIo, FolderInNameOrder) {
   EXPECT_THROW(listImageFiles(fixtures().file("nope")), std::runtime_error);
 }
 
+// The message loadImageFiles throws for `files`, or "".
+std::string loadError(const std::vector<std::string>& files) {
+  try {
+    loadImageFiles(files);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A 40000 x 40000 PNG gave OpenCV's bare assertion "pixels <= CV_IO_MAX_IMAGE_PIXELS"; the size
+// in the header is checked before decoding, and every failure names the file.
+TEST(ImageIo, HugeOrDamagedImageIsAnErrorNamingTheFile) {
+  const fs::path dir = fs::temp_directory_path() / ("mb_images_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream((dir / name).string(), std::ios::binary) << bytes;
+    return (dir / name).string();
+  };
+  // PNG signature and IHDR: 40000 x 40000, 8-bit RGB.
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + std::string("\0\0\0\x0dIHDR", 8) +
+                          std::string("\0\0\x9c\x40\0\0\x9c\x40\x08\x02\0\0\0", 13) + std::string(4, '\0');
+  std::string f = write("huge.png", png);
+  std::string e = loadError({f});
+  EXPECT_NE(e.find("image " + f + ": header declares 40000 x 40000 pixels"), std::string::npos) << e;
+  // JPEG start of frame (SOF0): 40000 rows, 40000 columns.
+  f = write("huge.jpg", std::string("\xff\xd8\xff\xc0\0\x11\x08\x9c\x40\x9c\x40\x03", 12) + std::string(15, '\0'));
+  e = loadError({f});
+  EXPECT_NE(e.find("image " + f + ": header declares 40000 x 40000 pixels"), std::string::npos) << e;
+  // A PNG of a plausible size whose pixel data is missing.
+  std::string small = png;
+  small[18] = small[22] = 0;
+  small[19] = small[23] = 8;
+  f = write("cut.png", small);
+  e = loadError({f});
+  EXPECT_NE(e.find("image " + f + ": cannot be decoded"), std::string::npos) << e;
+  f = write("text.png", "not an image");
+  e = loadError({f});
+  EXPECT_NE(e.find("image " + f + ": not a PNG or JPEG file"), std::string::npos) << e;
+  fs::create_directory(dir / "folder.png");
+  e = loadError({(dir / "folder.png").string()});
+  EXPECT_NE(e.find("image " + (dir / "folder.png").string() + ": is a folder"), std::string::npos) << e;
+  fs::remove_all(dir);
+}
+
 TEST(ImageIo, DemonstrationFile) {
   const std::string path = fixtures().file("demos.hdf5");
   EXPECT_EQ(demoNames(path), (std::vector<std::string>{"demo_0", "demo_5"}));

@@ -286,6 +286,13 @@ TEST_F(Pretrain, BenchCommandErrorsAndRun) {
                      out),
             1);
   EXPECT_NE(out.find("unknown backbone 'resnet7'"), std::string::npos) << out;
+  // Zero steps read the loss of a step that never ran (exit 139).
+  EXPECT_EQ(runBench("pretrain --objective motion --backbone resnet18 --data " + smallSet() +
+                         " --steps 0 --batch 2 --size 32 --no-plot --out " + (dir_ / "z.pt").string(),
+                     out),
+            1);
+  EXPECT_NE(out.find("--steps must be at least 1, got 0"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir_ / "z.pt"));
   ASSERT_EQ(runBench("pretrain --objective action --backbone resnet18 --data " + smallSet() +
                          " --steps 4 --batch 4 --size 32 --no-plot --out " + (dir_ / "act.pt").string(),
                      out),
