@@ -4,6 +4,7 @@
 #   bench_pipeline  the sweep's config, stages and records (`bench run`)  (bench/pipeline/)
 #   bench_analysis  IQM, rliable statistics and the report's conclusions  (bench/analysis/)
 #   bench_report    the report's tables, plots and index.html (`bench report`) (bench/report/)
+#   bench_launch    a sweep's cells as processes: local and SLURM          (bench/launch/)
 file(GLOB BENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(bench_cli ${BENCH_CLI_SOURCES})
 target_link_libraries(bench_cli PUBLIC envs_tasks)
@@ -32,11 +33,15 @@ file(GLOB BENCH_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rep
 add_library(bench_report ${BENCH_REPORT_SOURCES})
 target_link_libraries(bench_report PUBLIC bench_analysis)
 
+file(GLOB BENCH_LAUNCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/launch/*.cpp)
+add_library(bench_launch ${BENCH_LAUNCH_SOURCES})
+target_link_libraries(bench_launch PUBLIC bench_pipeline)
+
 # The bench executable: main.cpp plus one file per subcommand (each registers itself).
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bench ${BENCH_SOURCES})
 target_link_libraries(bench PRIVATE envs_tasks bench_cli bench_demos bench_pipeline bench_analysis bench_report
-  opencv_imgcodecs opencv_videoio)
+  bench_launch opencv_imgcodecs opencv_videoio)
 if(TARGET encoder)
   target_link_libraries(bench PRIVATE encoder)
 endif()

@@ -1,6 +1,10 @@
 // `bench run`: the benchmark sweep (demos -> features -> BC training -> evaluation -> records).
 
+#include "bench/cli/launch_cli.h"
 #include "bench/command.h"
+#include "bench/launch/launch_plan.h"
+#include "bench/launch/local_launcher.h"
+#include "bench/launch/slurm_launcher.h"
 #include "bench/pipeline/run_config.h"
 #include "bench/pipeline/sweep.h"
 #include "encoder/encoder.h"
@@ -16,7 +20,23 @@ struct RunArgs {
   int seeds = 0;
   bool mark = false, temp = false;
   std::vector<std::string> sets;
+  int cell = -1;
+  LaunchOptions launch;
 };
+
+void launchSlurmAndPrint(const RunConfig& config, const RunArgs& a) {
+  const SlurmLaunchSummary s = launchSlurm(config, a.out, a.launch);
+  if (!s.active.empty())
+    std::printf("bench run: cells %s are still queued or running in an earlier job; not submitted again\n",
+                indexList(s.active).c_str());
+  if (s.job_id.empty()) {
+    std::printf("bench run: nothing to submit: %s\n",
+                s.active.empty() ? "every cell is done" : "every unfinished cell is queued or running");
+    return;
+  }
+  std::printf("bench run: submitted job %s: %zu of %d cells (array %s); bench status %s\n", s.job_id.c_str(),
+              s.cells.size(), s.total_cells, indexList(s.cells).c_str(), a.out.c_str());
+}
 
 void run(const RunArgs& a, CLI::App& cmd) {
   std::vector<std::pair<std::string, std::string>> overrides;
@@ -35,8 +55,23 @@ void run(const RunArgs& a, CLI::App& cmd) {
       throw std::invalid_argument("command line: --set '" + s + "' is not KEY=VALUE");
     overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
   }
+  a.launch.check(given("--jobs"));
+  if (a.cell >= 0 && !a.launch.launcher.empty())
+    throw std::invalid_argument("command line: --cell runs one cell in this process; it takes no --launcher");
+  if (given("--cell") && a.cell < 0)
+    throw std::invalid_argument("command line: --cell " + std::to_string(a.cell) + " is not 0 or more");
   const RunConfig config = loadRunConfig(resolveConfigPath(a.config), overrides);
-  const SweepSummary s = runSweep(config, a.out);
+  if (a.launch.launcher == "slurm") return launchSlurmAndPrint(config, a);
+  if (a.launch.launcher == "local") {
+    const LocalLaunchSummary s = launchLocal(config, a.out, a.launch);
+    std::printf("bench run: %d runs, %d already done; %d of %d cells run, %d failed; records in %s/records\n", s.runs,
+                s.skipped, s.launched, s.cells, s.failed, a.out.c_str());
+    if (s.failed > 0)
+      throw std::runtime_error(std::to_string(s.failed) + " cells failed (their logs: " + a.out +
+                               "/logs); bench status " + a.out + " lists them");
+    return;
+  }
+  const SweepSummary s = a.cell >= 0 ? runSweepCell(config, a.out, a.cell) : runSweep(config, a.out);
   std::printf("bench run: %d runs, %d done now, %d already done (skipped); records in %s/records\n", s.total, s.done,
               s.skipped, a.out.c_str());
 }
@@ -57,10 +92,15 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("--cache", a->cache, "demo and feature cache folder (default: RUN_DIR/../cache)");
   cmd->add_option("--set", a->sets, "KEY=VALUE override of any config key, e.g. train_steps.kitchen=2000 (repeatable)");
   cmd->add_option("--out", a->out, "run folder: config.yaml and records/")->required();
+  cmd->add_option("--cell", a->cell,
+                  "run cell K only (one encoder on one task, numbered as RUN_DIR/cells.json lists them), beside "
+                  "processes running other cells (what a launcher starts)");
+  addLaunchOptions(*cmd, a->launch);
   cmd->footer(
       "Defaults are the protocol's numbers (bench/configs/paper.yaml); the config file overrides them\n"
       "and command-line flags override the file. Existing records with the same settings are kept\n"
-      "(resume); the resolved config is written to RUN_DIR/config.yaml.");
+      "(resume); the resolved config is written to RUN_DIR/config.yaml. With --launcher the cells run as\n"
+      "separate processes and RUN_DIR/cells.json lists them; `bench status RUN_DIR` shows where they stand.");
   cmd->callback([a, cmd]() { run(*a, *cmd); });
 });
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace mb {
@@ -75,10 +76,19 @@ std::optional<Features> FeatureCache::load(const std::string& key) const {
 void FeatureCache::store(const std::string& key, const Features& f) const {
   if (key.size() != 32) throw std::invalid_argument("feature cache: bad key '" + key + "'");
   const std::string p = path(key);
-  const std::string tmp = p + ".tmp" + std::to_string(::getpid());
+  // A temporary file of this call only (mkstemp), so that processes on any host sharing the folder
+  // never write into one another's.
+  std::string tmp = p + ".tmpXXXXXX";
+  const int fd = ::mkstemp(tmp.data());
+  if (fd < 0) throw std::runtime_error("feature cache: cannot create a temporary file beside " + p);
+  const bool mode_set = ::fchmod(fd, 0644) == 0;
+  ::close(fd);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("feature cache: cannot create " + tmp);
+    if (!out || !mode_set) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("feature cache: cannot create " + tmp);
+    }
     const auto rows = static_cast<std::uint64_t>(f.rows), dim = static_cast<std::uint64_t>(f.dim);
     out.write(kMagic, 8);
     out.write(key.data(), 32);
@@ -87,7 +97,10 @@ void FeatureCache::store(const std::string& key, const Features& f) const {
     const std::string h = payload_hash(f);
     out.write(h.data(), 32);
     out.write(reinterpret_cast<const char*>(f.values.data()), static_cast<std::streamsize>(f.values.size() * sizeof(float)));
-    if (!out) throw std::runtime_error("feature cache: write error on " + tmp);
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("feature cache: write error on " + tmp);
+    }
   }
   if (std::rename(tmp.c_str(), p.c_str()) != 0) {
     std::remove(tmp.c_str());

@@ -10,8 +10,8 @@ namespace mb {
 
 /// Features of (encoder fingerprint, image set) stored as one file per entry in a folder. Entries
 /// carry their key, shape and a content hash; a truncated, corrupt or mismatched entry is treated as
-/// missing, recomputed and overwritten. Writes are atomic (temporary file + rename), so concurrent
-/// readers never see half an entry. Not for concurrent writers of the same entry in one process.
+/// missing, recomputed and overwritten. Writes are atomic (a temporary file of their own + rename),
+/// so readers never see half an entry and writers of one entry, in any process, never mix theirs.
 class FeatureCache {
  public:
   /// Uses (and creates when missing) folder `dir`; throws std::runtime_error when it cannot.

@@ -17,7 +17,7 @@ mb_add_tests(robots envs_robots)
 mb_add_tests(renderer envs_renderer)
 mb_add_tests(assets envs_physics)
 mb_add_tests(tasks envs_tasks)
-mb_add_tests(bench envs_tasks bench_cli bench_demos bench_pipeline bench_analysis)
+mb_add_tests(bench envs_tasks bench_cli bench_demos bench_pipeline bench_analysis bench_launch)
 mb_add_tests(synth envs_synth)
 if(TARGET encoder)
   mb_add_tests(encoder encoder)
@@ -27,6 +27,12 @@ endif()
 if(TARGET policy)
   mb_add_tests(policy policy)
 endif()
+# `bench run --launcher slurm` against a real single-node cluster (tools/slurm-local; label slurm;
+# skipped, exit 77, where SLURM is not installed or not root).
+add_test(NAME slurm_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:bench>
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77)
+
 # The sanitizer pass (MB_SANITIZE; tools/sanitize): the parsers' tests and fuzz targets without libtorch.
 if(MB_SANITIZE)
   add_subdirectory(fuzz)

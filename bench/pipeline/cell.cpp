@@ -2,14 +2,17 @@
 
 #include "bench/pipeline/evaluate.h"
 #include "bench/pipeline/features.h"
+#include "bench/pipeline/file_lock.h"
 #include "bench/pipeline/make_record.h"
 #include "bench/pipeline/run_record.h"
 #include "bench/pipeline/train.h"
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 namespace mb::bench {
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -41,9 +44,18 @@ void runCell(const RunConfig& c, const std::string& out_dir, TaskStage& stage, c
   // Features: the demonstrations as input rows (a run with fewer demos takes the first ones).
   const policy::ObservationSpec spec = observationSpec(c, cell.state());
   const int64_t embed_dim = encoder ? cameraLayout(*encoder, task.info).embedDim() : 0;
-  const std::vector<std::vector<float>> embeddings =
-      encoder ? demoEmbeddings(*encoder, features, *stage.reader, task.info, task.maxDemos())
-              : std::vector<std::vector<float>>{};
+  std::vector<std::vector<float>> embeddings;
+  if (encoder) {
+    // One process at a time computes the features of one encoder on one demonstrations file, so
+    // cells of sweeps sharing the cache never compute the same entries side by side.
+    const fs::path locks = fs::path(stage.cache) / "locks";
+    fs::create_directories(locks);
+    const FileLock lock(
+        (locks / ("features_" + specStem(cell.encoder) + "_" + fs::path(stage.reader->path()).stem().string() + ".lock"))
+            .string(),
+        true, "features of " + cell.encoder + " on " + stage.reader->path());
+    embeddings = demoEmbeddings(*encoder, features, *stage.reader, task.info, task.maxDemos());
+  }
   const std::vector<policy::DemoData> inputs = demoInputs(spec, stage.demos, embeddings, embed_dim);
 
   // Train heads, evaluated during training when eval_every > 0 (the best evaluation counts).

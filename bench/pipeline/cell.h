@@ -24,6 +24,7 @@ struct TaskStage {
   DemoSet demos;                                      ///< their non-image parts, task.maxDemos() of them
   std::vector<std::unique_ptr<Task>> envs;            ///< evaluation envs, min(eval_envs, eval_episodes)
   RenderOptions render;                               ///< view, marker and image size of the frames
+  std::string cache;                                  ///< the demo and feature cache folder
 };
 
 /// Runs every run of `cell`: the demonstrations' features through `encoder` and `features` (both

@@ -14,15 +14,14 @@ int PlannedTask::maxDemos() const {
   return demo_counts.empty() ? 0 : *std::max_element(demo_counts.begin(), demo_counts.end());
 }
 
-namespace {
-
-// The config's demonstration counts up to the suite's max_demos, each once, in the config's order.
 std::vector<int> demoCounts(const RunConfig& c, const TaskInfo& info) {
   std::vector<int> v;
   for (int d : c.demos)
     if (d <= c.maxDemos(info.suite) && std::find(v.begin(), v.end(), d) == v.end()) v.push_back(d);
   return v;
 }
+
+namespace {
 
 // True when the run's record exists with the sweep's settings (the run is done); a damaged record
 // is reported and run again.
@@ -70,6 +69,7 @@ SweepPlan planSweep(const RunConfig& c, const std::string& out_dir) {
   for (PlannedTask& t : plan.tasks)
     for (const auto& enc : c.encoders) {
       Cell cell;
+      cell.index = plan.cells++;
       cell.encoder = enc;
       for (int d : t.demo_counts)
         for (int r = 0; r < c.seeds; ++r) {

@@ -1,6 +1,8 @@
 #pragma once
 // The first stage of `bench run`: which cells a sweep has and which of their runs are still to do.
-// A cell is one encoder on one task; its runs are the (demos, seed) pairs, trained together.
+// A cell is one encoder on one task; its runs are the (demos, seed) pairs, trained together. Cells
+// are numbered task-major (task t, encoder e of E: t * E + e), done or not, so a number names the
+// same cell however much of the sweep is done (`bench run --cell K`).
 
 #include "bench/pipeline/run_config.h"
 #include "envs/tasks/task.h"
@@ -22,6 +24,7 @@ struct PlannedRun {
 
 /// One encoder on one task, with the runs of it still to do (in demos, then seed order).
 struct Cell {
+  int index = 0;        ///< its number among the sweep's cells (done ones included)
   std::string encoder;  ///< encoder spec, or kStateEncoder
   std::vector<PlannedRun> runs;
 
@@ -46,7 +49,11 @@ struct SweepPlan {
   std::vector<PlannedTask> tasks;  ///< in the config's task order
   int total = 0;                   ///< runs in the sweep
   int skipped = 0;                 ///< runs whose record exists with the same settings
+  int cells = 0;                   ///< cells in the sweep, done ones included
 };
+
+/// The config's demonstration counts up to the suite's max_demos, each once, in the config's order.
+std::vector<int> demoCounts(const RunConfig& config, const TaskInfo& info);
 
 /// Plans the sweep of `config` into `out_dir`: the tasks' facts (an unknown task or suite fails
 /// here, before any work), their demonstration counts, and every run whose record is not in

@@ -67,7 +67,8 @@ RunRecord readRecord(const std::string& path);
 /// that is not a valid record, or the folder when it has no records.
 std::vector<RunRecord> readRecords(const std::string& run_dir);
 
-/// Writes `content` to `path` through `path`.tmp and a rename (creates parent folders).
+/// Writes `content` to `path` through a temporary file of its own (`path`.tmpXXXXXX, mkstemp) and
+/// a rename (creates parent folders); the file is left mode 0644.
 void writeFileAtomic(const std::string& path, const std::string& content);
 
 }  // namespace mb::bench

@@ -21,7 +21,16 @@ struct SweepSummary {
 
 /// Runs every (task, encoder, demos, seed) of `config` into `out_dir`: writes out_dir/config.yaml,
 /// skips runs whose record exists with the same settings hash, and writes each new record
-/// atomically. Throws std::runtime_error naming the record when one exists with other settings.
+/// atomically. Holds out_dir/.lock exclusively, so nothing else runs in the folder meanwhile.
+/// Throws std::runtime_error naming the record when one exists with other settings.
 SweepSummary runSweep(const RunConfig& config, const std::string& out_dir);
+
+/// Runs cell `cell` of `config`'s sweep only (`bench run --cell K`), as runSweep would, beside
+/// other processes running other cells of the folder: holds out_dir/.lock shared and
+/// cellLockPath(out_dir, cell) exclusively, and checks the cell against out_dir/cells.json when
+/// the folder has one. On failure writes the error to cellFailurePath (removed when it starts) and
+/// rethrows. Throws std::invalid_argument when the sweep has no cell `cell`, std::runtime_error
+/// when the manifest names another cell or another process runs it.
+SweepSummary runSweepCell(const RunConfig& config, const std::string& out_dir, int cell);
 
 }  // namespace mb::bench

@@ -100,7 +100,8 @@ TEST_F(Sweep, ResumeAfterKillRedoesNothingAndMatchesAnUninterruptedRun) {
   std::map<std::string, ino_t> inodes;
   for (const auto& [p, c] : before) inodes[p] = inode(run / p);
   for (const auto& e : fs::recursive_directory_iterator(run))
-    EXPECT_NE(e.path().extension(), ".tmp") << "a record is either complete or absent: " << e.path();
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
+        << "a record is either complete or absent: " << e.path();
 
   const Result again = bench(args("run"));
   ASSERT_EQ(again.status, 0) << again.output;
