@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `bench run --launcher slurm` against a real single-node SLURM cluster (tools/slurm-local): a
-# sweep of two cells submitted as one array job, one array task cancelled with scancel while it
+# sweep of two cells submitted as one array job (submitted again at once: nothing, both cells are
+# queued or running), one array task cancelled with scancel while it
 # runs, `bench status` naming it failed, the same command resubmitting only that cell, and the
 # records then equal, byte for byte, to those of the same sweep run in one process; `bench
 # report` reads the folder. The daemons are stopped however the test ends.
@@ -61,6 +62,9 @@ job="$(sed -n 's/.*submitted job \([0-9]*\):.*/\1/p' <<<"$out")"
 [ -n "$job" ] || fail "no job id in: $out"
 [ -f "$work/slurm/cells.json" ] || fail "no manifest"
 [ -f "$work/slurm/slurm/sweep.sbatch" ] || fail "no batch script"
+# The same command while the job queues or runs both cells submits nothing.
+out="$(submit)"
+expect "nothing to submit: every unfinished cell is queued or running" "$out"
 
 # Cancel cell 1's array task as soon as it runs (its process needs seconds before its first record).
 for _ in $(seq 3000); do
