@@ -19,14 +19,7 @@ class TwoPandas : public RoboSuiteTask {
  public:
   TwoPandas() : RoboSuiteTask("test/two-pandas", 80, RoboSuiteArena::Empty, opposedPandas()) {
     info_.cameras = {"agentview"};
-    // robosuite's two-arm peg-in-hole agentview: pos (1.0666, 0, 2.0563), looking along
-    // (-0.708, 0, -0.706), fovy 45.
-    Camera c;
-    c.name = "agentview";
-    c.eye = Eigen::Vector3d(1.0666, 0, 2.0563);
-    c.target = c.eye + 1.5 * Eigen::Vector3d(-0.708, 0, -0.706);
-    c.fovy_deg = 45;
-    finalizeRoboSuite({c});
+    finalizeRoboSuite({roboSuiteTwoArmAgentView()});
   }
   Eigen::VectorXd expertAction() override { return Eigen::VectorXd::Zero(info_.action_dim); }
 

@@ -5,7 +5,7 @@ docs/robosuite.md lists beside ours; nothing is copied from the original's files
 files share one frame, robosuite's door object root: the task places both with the same pose.
 """
 
-from assetgen.geometry import HALF_PI, num
+from assetgen.geometry import HALF_PI, PI, num
 from assetgen.objects import make_table
 from assetgen.urdf import Geom, Joint, Link, Robot, box, cyl, tiny_link
 
@@ -13,6 +13,11 @@ CUBE_RED = (0.90, 0.10, 0.10, 1.0)     # red lift cube
 DOOR_FRAME = (0.55, 0.42, 0.30, 1.0)   # brown posts
 DOOR_PANEL = (0.85, 0.78, 0.62, 1.0)   # light wood panel
 DOOR_HANDLE = (0.80, 0.80, 0.84, 1.0)  # steel latch and handle
+PEG_GREEN = (0.10, 0.70, 0.20, 1.0)    # two-arm peg
+HOLE_PLATE = (0.20, 0.35, 0.80, 1.0)   # blue plate with the square hole
+
+PEG_RADIUS = 0.0225  # robosuite draws U(0.015, 0.03) per model load; the middle of that range
+PEG_LENGTH = 0.26    # robosuite's CylinderObject half length 0.13
 
 
 def make_cube():
@@ -93,6 +98,41 @@ Links: door_root (fixed, no geometry); door (2.43455 kg) on revolute door_hinge 
     return robot
 
 
+def make_peg():
+    """robosuite's two-arm peg: a cylinder, density 1000, welded into a hand by the task."""
+    mass = PEG_LENGTH * PI * PEG_RADIUS ** 2 * 1000.0
+    robot = Robot("peg", """\
+RoboSuite-style two-arm peg (welded into the peg arm's hand by the task): a cylinder of radius
+%s and length %s, density 1000 kg/m^3 (mass %s kg), green.
+Frame: at the peg's centre, z along its axis (robosuite's peg body frame).""" % (
+        num(PEG_RADIUS), num(PEG_LENGTH), num(mass)))
+    green = robot.material("peg_green", PEG_GREEN)
+    robot.link(Link("peg", mass, [cyl(PEG_RADIUS, PEG_LENGTH, mat=green)], [cyl(PEG_RADIUS, PEG_LENGTH)]))
+    return robot
+
+
+def make_hole_plate():
+    """robosuite's PlateWithHoleObject: four boxes 0.02 thick around a 0.10 x 0.10 square hole in a
+    0.34 x 0.34 plate, density 100; welded into the hole arm's hand by the task. At MuJoCo's default
+    density 1000 it would weigh 2.1 kg, which the Panda's wrist servos (12 N m) cannot hold level
+    0.3 m out; 100 is the density of robosuite's other XML objects (nut, can)."""
+    robot = Robot("hole_plate", "")
+    mat = robot.material("hole_plate", HOLE_PLATE)
+    # robosuite's boxes, half (0.06, 0.17, 0.01) at x 0 and 0.22 and half (0.05, 0.06, 0.01) at
+    # (0.11, +-0.11), here about the hole's centre (robosuite local x 0.11).
+    parts = [box((0.12, 0.34, 0.02), (-0.11, 0, 0)), box((0.12, 0.34, 0.02), (0.11, 0, 0)),
+             box((0.10, 0.12, 0.02), (0, 0.11, 0)), box((0.10, 0.12, 0.02), (0, -0.11, 0))]
+    mass = sum(p.volume() for p in parts) * 100.0
+    robot.link(Link("hole_plate", mass, [box(p.dims, p.xyz, mat=mat) for p in parts], parts))
+    robot.comment = """\
+RoboSuite-style plate with a square hole (robosuite's plate-with-hole.xml; welded into the hole
+arm's hand by the task): 0.34 x 0.34 x 0.02 with a 0.10 x 0.10 hole in its middle, four boxes,
+density 100 kg/m^3 (mass %s kg), blue.
+Frame: at the hole's centre, z the plate's normal (the hole's axis), x and y in the plate
+  (robosuite's plate frame shifted by -0.11 along its x).""" % num(mass)
+    return robot
+
+
 def robosuite_objects():
     """{relative path under assets/: Robot} of every RoboSuite-style task object made here."""
     return {
@@ -107,4 +147,6 @@ Frame: origin at the centre of the top surface, z up. Top 0.8 (x) x 0.3 (y) x 0.
         "objects/cube.urdf": make_cube(),
         "objects/door_frame.urdf": make_door_frame(),
         "objects/door_robosuite.urdf": make_door(),
+        "objects/peg.urdf": make_peg(),
+        "objects/hole_plate.urdf": make_hole_plate(),
     }

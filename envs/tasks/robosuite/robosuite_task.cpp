@@ -20,6 +20,17 @@ Camera roboSuiteAgentView() {
   return c;
 }
 
+Camera roboSuiteTwoArmAgentView() {
+  // two_arm_peg_in_hole.py's override: pos (1.0666, 0, 2.0563), quat wxyz (0.653, 0.271, 0.271,
+  // 0.653), the table arena's direction.
+  Camera c;
+  c.name = "agentview";
+  c.eye = Eigen::Vector3d(1.0666, 0.0, 2.0563);
+  c.target = c.eye + 1.5 * Eigen::Vector3d(-0.708, 0.0, -0.706);  // (0.004, 0, 0.997): between the hands
+  c.fovy_deg = 45;
+  return c;
+}
+
 namespace {
 
 /// robosuite's Panda start joints (panda_robot.py's init_qpos).
@@ -108,9 +119,9 @@ Eigen::VectorXd RoboSuiteTask::proprio() const {
 }
 
 Eigen::VectorXd RoboSuiteTask::expertMove(const Eigen::Vector3d& position, const Eigen::Vector3d& rotation,
-                                          double gain, double grip, double max_speed) const {
+                                          double gain, double grip, double max_speed, int arm) const {
   Eigen::VectorXd a(7);
-  a.head<3>() = saturate<Eigen::Vector3d>((position - tcp().translation()) / 0.05, gain, max_speed);
+  a.head<3>() = saturate<Eigen::Vector3d>((position - tcp(arm).translation()) / 0.05, gain, max_speed);
   a.segment<3>(3) = saturate<Eigen::Vector3d>(rotation / 0.5, gain);
   a[6] = grip;
   return a;

@@ -51,12 +51,12 @@ class RoboSuiteTask : public Task {
   void resetRobot();
   /// Grasp frame of arm `arm` (world frame).
   Eigen::Isometry3d tcp(int arm = 0) const { return robots_.robot(arm).graspPose(*world_); }
-  /// Expert action of arm 0: grasp frame towards `position` (m, world frame) and turned by
-  /// `rotation` (axis-angle, rad, world frame), each proportional with gain `gain` and saturated
+  /// Expert action (7-D) of arm `arm`: grasp frame towards `position` (m, world frame) and turned
+  /// by `rotation` (axis-angle, rad, world frame), each proportional with gain `gain` and saturated
   /// with its direction kept (translation at `max_speed`, a fraction of the largest step), gripper
   /// effort `grip`.
   Eigen::VectorXd expertMove(const Eigen::Vector3d& position, const Eigen::Vector3d& rotation, double gain,
-                             double grip, double max_speed = 1.0) const;
+                             double grip, double max_speed = 1.0, int arm = 0) const;
 
   static constexpr double kTableTop = kRoboSuiteTableTop;  ///< m, world z of the table surface
   std::shared_ptr<Scene> building_;
@@ -64,5 +64,8 @@ class RoboSuiteTask : public Task {
 
 /// RoboSuite's 'agentview' style camera: in front of the table, facing the robot (world frame).
 Camera roboSuiteAgentView();
+/// The two-arm tasks' agentview (robosuite's TwoArmPegInHole override): pos (1.0666, 0, 2.0563),
+/// looking along (-0.708, 0, -0.706) at the space between the opposed arms, fovy 45 (world frame).
+Camera roboSuiteTwoArmAgentView();
 
 }  // namespace mb
