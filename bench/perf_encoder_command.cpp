@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -37,6 +38,8 @@ struct PerfEncoderArgs {
   std::string python = "/usr/bin/python3";
   std::string backend = "auto";
   bool roofline = true;
+  std::string torchscript;  // FILE[@N]: measure this module instead of the ResNets
+  std::string eager;        // Python expression building the eager module the file was exported from
 };
 
 // PyTorch eager on the same inputs, preprocessing from uint8 included as in ours.
@@ -95,6 +98,51 @@ for line in sys.stdin:  # one run per line, answered by one RESULT line
         if best is None or rate > best[0]:
             best = (rate, variant)
     run["img_s"], run["variant"] = best
+    print("RESULT " + json.dumps(run), flush=True)
+)PY";
+
+// PyTorch on a TorchScript file: the same file through torch.jit.load, and the eager module the
+// user names (a Python expression; the file's weights are loaded into it when the names match).
+const char* kTorchScriptScript = R"PY(
+import json, sys, time
+import numpy as np
+import torch, torchvision
+torch.set_num_threads(int(sys.argv[1]))
+modules = {}
+def module(run):
+    key = (run["mode"], run["torchscript"])
+    if key not in modules:
+        jit = torch.jit.load(run["torchscript"]).eval()
+        if run["mode"] == "jit":
+            modules[key] = jit
+        else:
+            m = eval(run["eager"]).eval()
+            try:
+                m.load_state_dict(jit.state_dict())
+            except RuntimeError as e:  # other names: random weights run at the same speed
+                print("eager module keeps its own weights (%s)" % str(e).splitlines()[0], file=sys.stderr)
+            modules[key] = m
+    return modules[key]
+warm = set()
+print("READY", flush=True)
+for line in sys.stdin:
+    run = json.loads(line)
+    size, batch = run["size"], run["batch"]
+    u8 = torch.from_numpy(np.fromfile(run["images"], dtype=np.uint8).reshape(-1, size, size, 3)[:batch].copy())
+    m = module(run)
+    def forward():
+        return m(u8.permute(0, 3, 1, 2).float() / 255.0)
+    with torch.no_grad():
+        if (run["mode"], batch) not in warm:
+            forward(); forward()  # TorchScript's profiling executor optimizes on the second call
+            warm.add((run["mode"], batch))
+        total, best = 0.0, 1e30
+        while total < run["min_time"]:
+            t0 = time.perf_counter()
+            forward()
+            t = time.perf_counter() - t0
+            best, total = min(best, t), total + t
+    run["img_s"], run["variant"] = batch / best, run["mode"]
     print("RESULT " + json.dumps(run), flush=True)
 )PY";
 
@@ -202,9 +250,73 @@ double time_encoder(Encoder& enc, const Images& im, double min_time, bool warm_u
   return static_cast<double>(im.count) / best;
 }
 
+// `--torchscript FILE[@N]`: our libtorch run of the module beside Python's run of the same file
+// (torch.jit.load) and, with --eager, beside the eager module it was exported from.
+void runTorchScript(const PerfEncoderArgs& args, int threads) {
+  namespace fs = std::filesystem;
+  EncoderOptions o;
+  o.threads = threads;
+  std::unique_ptr<Encoder> probe = makeEncoder("torchscript=" + args.torchscript, o);
+  const int s = probe->inputSize();
+  std::smatch m;  // FILE@N as makeEncoder reads it
+  const std::string path = std::regex_match(args.torchscript, m, std::regex(R"((.*)@(\d{1,4}))")) ? m[1].str() : args.torchscript;
+  int max_batch = 1;
+  for (int b : args.batches) max_batch = std::max(max_batch, b);
+  char tmpl[] = "/tmp/mb_perf_encoder_XXXXXX";
+  if (!mkdtemp(tmpl)) throw std::runtime_error("cannot create a temporary folder");
+  const fs::path dir = tmpl;
+  const std::string images = images_file(dir, s, max_batch);
+  std::unique_ptr<PythonWorker> python;
+  if (!args.python.empty() && args.python != "none") {
+    const std::string script = (dir / "pytorch_torchscript.py").string();
+    std::ofstream(script) << kTorchScriptScript;
+    python = std::make_unique<PythonWorker>(args.python, script, threads);
+    if (!python->ready()) std::fprintf(stderr, "PyTorch baseline unavailable (%s):\n%s\n", args.python.c_str(), python->log().c_str());
+  }
+  std::vector<std::string> modes{"jit"};
+  if (!args.eager.empty()) modes.push_back("eager");
+  std::printf("# bench perf encoder --torchscript\n\n%s, %d px, D = %lld, threads %d, %s\n\n", path.c_str(), s,
+              static_cast<long long>(probe->embeddingSize()), threads, probe->backendName().c_str());
+  std::printf("| batch | ours img/s | PyTorch TorchScript img/s | ours / PyTorch TorchScript |%s\n",
+              args.eager.empty() ? "" : " PyTorch eager img/s | ours / eager |");
+  std::printf("|---|---|---|---|%s\n", args.eager.empty() ? "" : "---|---|");
+  for (int b : args.batches) {
+    o.batch_size = b;
+    auto enc = makeEncoder("torchscript=" + args.torchscript, o);
+    const Images im = read_images(images, s, b);
+    double ours = 0;
+    std::map<std::string, double> theirs;
+    for (int round = 0; round < 2; ++round) {  // alternating, the fastest batch of each side counts
+      ours = std::max(ours, time_encoder(*enc, im, args.min_time / 2, round == 0));
+      for (const std::string& mode : modes) {
+        if (!python || !python->ready()) break;
+        const nlohmann::json run = {{"mode", mode}, {"torchscript", path}, {"eager", args.eager}, {"size", s},
+                                    {"batch", b}, {"images", images}, {"min_time", args.min_time / 2}};
+        std::string variant;
+        const double t = python->measure(run, &variant);
+        theirs[mode] = theirs.count(mode) && !std::isnan(theirs[mode]) ? std::max(theirs[mode], t) : t;
+      }
+    }
+    auto cell = [&](const std::string& mode) {
+      char buf[64] = "n/a | n/a";
+      if (theirs.count(mode) && !std::isnan(theirs[mode]))
+        std::snprintf(buf, sizeof buf, "%.1f | %.2fx", theirs[mode], ours / theirs[mode]);
+      return std::string(buf);
+    };
+    std::printf("| %d | %.1f | %s |%s\n", b, ours, cell("jit").c_str(), args.eager.empty() ? "" : (" " + cell("eager") + " |").c_str());
+    std::fflush(stdout);
+  }
+  if (python && !python->ready() && !python->log().empty()) std::fprintf(stderr, "PyTorch baseline failed:\n%s\n", python->log().c_str());
+  python.reset();
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
 void run(const PerfEncoderArgs& args) {
   namespace fs = std::filesystem;
   const int threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (!args.torchscript.empty()) return runTorchScript(args, threads);
+  if (!args.eager.empty()) throw std::invalid_argument("--eager needs --torchscript");
   int max_batch = 1;
   for (int b : args.batches) max_batch = std::max(max_batch, b);
   char tmpl[] = "/tmp/mb_perf_encoder_XXXXXX";
@@ -322,6 +434,11 @@ CommandRegistration reg([](CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("!--no-roofline", args->roofline, "skip the peak and GEMM measurements");
   cmd->add_option("--backend", args->backend, "our backend: auto, onednn or libtorch")->capture_default_str();
+  cmd->add_option("--torchscript", args->torchscript,
+                  "FILE[@N]: time this TorchScript encoder (fp32) beside Python's run of the same file instead of the ResNets");
+  cmd->add_option("--eager", args->eager,
+                  "with --torchscript: Python expression building the eager module it was exported from, e.g. "
+                  "\"torchvision.models.vit_b_16()\" (the file's weights are loaded when the names match)");
   cmd->footer(
       "Random-weight ResNets on random images; ours includes uint8 -> normalized conversion, as does the\n"
       "PyTorch baseline (fp32: plain eager; bf16: the faster of channels-last + CPU autocast and a\n"

@@ -38,6 +38,7 @@ add_library(encoder STATIC
   hash.cpp
   image_io.cpp
   npy.cpp
+  torchscript_encoder.cpp
   onednn_resnet.cpp
   perf.cpp
   resnet.cpp

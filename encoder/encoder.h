@@ -106,6 +106,7 @@ class Encoder {
 ///   mocov2=PATH      MoCo v2 checkpoint ('state_dict' -> module.encoder_q.*, fc head dropped)
 ///   vicreg=PATH      VICReg backbone state_dict
 ///   motion=PATH      the project's own checkpoint (see saveEncoderCheckpoint)
+///   torchscript=PATH a TorchScript module of any architecture (see makeTorchScriptEncoder)
 /// Any spec may end in "@N" to set the input size to N pixels (overridden by options.input_size).
 /// Throws std::runtime_error naming the spec, file and problem on bad specs or files.
 std::unique_ptr<Encoder> makeEncoder(const std::string& spec, const EncoderOptions& options = {});

@@ -9,6 +9,7 @@
 #include "encoder/imagenet_normalization.h"
 #include "encoder/onednn_resnet.h"
 #include "encoder/resnet.h"
+#include "encoder/torchscript_encoder.h"
 
 
 #include <cmath>
@@ -271,6 +272,7 @@ std::string encoderSpecHelp() {
          "mocov2=PATH     MoCo v2 checkpoint (encoder_q)\n"
          "vicreg=PATH     VICReg backbone state_dict\n"
          "motion=PATH     the project's own encoder checkpoint\n"
+         "torchscript=PATH  any TorchScript module: float32 N x 3 x S x S RGB in [0, 1] -> (N, D)\n"
          "append @N to any spec for an N x N input (default 224)";
 }
 
@@ -296,6 +298,7 @@ std::unique_ptr<Encoder> makeEncoder(const std::string& spec_in, const EncoderOp
     const auto eq = spec.find('=');
     if (eq != std::string::npos && eq > 0 && eq + 1 < spec.size()) {
       const std::string format_name = spec.substr(0, eq), path = spec.substr(eq + 1);
+      if (format_name == "torchscript") return makeTorchScriptEncoder(path, opts);
       const CheckpointFormat format = parseCheckpointFormat(format_name);
       ImportedCheckpoint ck = importCheckpoint(path, format);
       ResNet model(ck.arch);

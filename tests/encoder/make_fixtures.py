@@ -173,6 +173,75 @@ sd["layer3.0.bn2.running_var"] = sd["layer3.0.bn2.running_var"].clone()
 sd["layer3.0.bn2.running_var"][0] = -1.0
 torch.save(sd, os.path.join(out, "bad_negative_var.pth"))
 
+# TorchScript encoders (`torchscript=PATH`): the module takes float32 RGB in [0, 1], N x 3 x H x W,
+# and normalizes itself. The reference is Python's float32 forward of the same module.
+class Normalized(torch.nn.Module):
+    def __init__(self, net):
+        super().__init__()
+        self.net = net
+        self.register_buffer("mean", MEAN.clone())
+        self.register_buffer("std", STD.clone())
+
+    def forward(self, x):
+        return self.net((x - self.mean) / self.std)
+
+
+def unit_images():
+    return torch.from_numpy(images).permute(0, 3, 1, 2).float() / 255.0
+
+
+def save_ts(name, module):
+    module.save(os.path.join(out, name + ".pt"))
+    with torch.no_grad():
+        ref(name, module(unit_images()).numpy().astype(np.float32))
+
+
+ts_r18 = backbone(18, 9)
+ts_r18.fc = torch.nn.Identity()
+save_ts("ts_resnet18", torch.jit.trace(Normalized(ts_r18).eval(), unit_images()))
+# ViT-B/16 (86 M parameters, 768-d class token) at the fixtures' 64 x 64: 4 x 4 patches.
+torch.manual_seed(10)
+vit = torchvision.models.vit_b_16(image_size=h)
+vit.heads = torch.nn.Identity()
+save_ts("ts_vit_b16", torch.jit.trace(Normalized(vit).eval(), unit_images(), check_trace=False))
+
+
+class Pooled(torch.nn.Module):  # scripted, with control flow: mean and max pool of a small CNN
+    def __init__(self):
+        super().__init__()
+        self.conv = torch.nn.Conv2d(3, 8, 3, stride=2)
+
+    def forward(self, x):
+        y = torch.relu(self.conv(x))
+        if y.shape[2] > 1:
+            return torch.cat([y.mean(dim=(2, 3)), y.amax(dim=(2, 3))], 1)
+        return y.flatten(1)
+
+
+torch.manual_seed(11)
+save_ts("ts_scripted", torch.jit.script(Pooled().eval()))
+
+
+class ReturnsTuple(torch.nn.Module):  # wrong outputs, each in one way
+    def forward(self, x):
+        return x.mean(dim=(2, 3)), x.amax(dim=(2, 3))
+
+
+class ReturnsRank3(torch.nn.Module):
+    def forward(self, x):
+        return x.mean(dim=3)
+
+
+class ReturnsNonFinite(torch.nn.Module):
+    def forward(self, x):
+        return x.mean(dim=(2, 3)) / 0.0
+
+
+for module, name in [(ReturnsTuple(), "ts_bad_tuple"), (ReturnsRank3(), "ts_bad_rank"),
+                     (ReturnsNonFinite(), "ts_bad_nonfinite")]:
+    torch.jit.script(module).save(os.path.join(out, name + ".pt"))
+torch.jit.script(torch.nn.Conv2d(1, 4, 3)).save(os.path.join(out, "ts_bad_channels.pt"))  # fails on RGB
+
 # A PNG folder (names sort in image order) and a demonstration file with two cameras.
 png_dir = os.path.join(out, "pngs")
 os.makedirs(png_dir, exist_ok=True)
