@@ -28,6 +28,12 @@ struct BodySpec {
   std::shared_ptr<const BodyModel> model;            ///< shared, immutable
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< base link frame in the world frame at build time
   double friction = 1.0;                             ///< Coulomb friction coefficient of its contacts
+  /// Torsional friction (m): a contact resists spinning about its normal with a torque up to this
+  /// times its normal force (Bullet combines it with the other body's `friction`). 0: none.
+  double spinning_friction = 0.0;
+  /// Rolling friction (m): a contact resists rolling with a torque up to this times its normal
+  /// force (Bullet combines it with the other body's `friction`). 0: none.
+  double rolling_friction = 0.0;
   double restitution = 0.0;
   std::vector<ActuatorSpec> actuators;
   /// Per link (BodyModel index): whether it collides at all. Empty means every link collides.

@@ -181,7 +181,8 @@ void World::build() {
       w.shapes.push_back(std::move(compound));
       col->setFriction(spec.friction);
       col->setRestitution(spec.restitution);
-      col->setRollingFriction(0);
+      col->setRollingFriction(spec.rolling_friction);
+      col->setSpinningFriction(spec.spinning_friction);
       col->setUserIndex(static_cast<int>(bi));
       col->setUserIndex2(i);
       col->setActivationState(DISABLE_DEACTIVATION);

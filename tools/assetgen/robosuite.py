@@ -5,7 +5,7 @@ docs/robosuite.md lists beside ours; nothing is copied from the original's files
 files share one frame, robosuite's door object root: the task places both with the same pose.
 """
 
-from assetgen.geometry import HALF_PI, PI, num
+from assetgen.geometry import HALF_PI, PI, num, vec
 from assetgen.objects import make_table
 from assetgen.urdf import Geom, Joint, Link, Robot, box, cyl, tiny_link
 
@@ -18,6 +18,10 @@ HOLE_PLATE = (0.20, 0.35, 0.80, 1.0)   # blue plate with the square hole
 
 PEG_RADIUS = 0.0225  # robosuite draws U(0.015, 0.03) per model load; the middle of that range
 PEG_LENGTH = 0.26    # robosuite's CylinderObject half length 0.13
+BIN_SOURCE = (0.78, 0.64, 0.45, 1.0)   # light wood source bin
+BIN_TARGET = (0.42, 0.28, 0.17, 1.0)   # dark wood target bin
+BIN_LEG = (0.70, 0.70, 0.72, 1.0)      # steel legs
+CAN_RED = (0.80, 0.08, 0.10, 1.0)      # red can
 
 
 def make_cube():
@@ -133,6 +137,60 @@ Frame: at the hole's centre, z the plate's normal (the hole's axis), x and y in 
     return robot
 
 
+BIN1 = (0.1, -0.25, 0.8)  # robosuite's bin1_pos (source) and bin2_pos (target), world
+BIN2 = (0.1, 0.28, 0.8)
+
+
+def bin_parts(centre, mat, leg_mat, dividers):
+    """One of robosuite's bins (bins_arena.xml) at `centre` (its floor's centre): floor 0.4 x 0.5 x
+    0.04, walls 0.02 thick from the floor's centre up 0.1, legs radius 0.01 down to the floor; with
+    `dividers`, the walls across the middle along x and along y that make four compartments."""
+    x, y, z = centre
+    boxes = [((0.4, 0.5, 0.04), (0, 0, 0)),
+             ((0.42, 0.02, 0.1), (0, 0.25, 0.05)), ((0.42, 0.02, 0.1), (0, -0.25, 0.05)),
+             ((0.02, 0.5, 0.1), (0.2, 0, 0.05)), ((0.02, 0.5, 0.1), (-0.2, 0, 0.05))]
+    if dividers:
+        boxes += [((0.4, 0.02, 0.1), (0, 0, 0.05)), ((0.02, 0.5, 0.1), (0, 0, 0.05))]
+    parts = [(box(d, (x + p[0], y + p[1], z + p[2])), mat) for d, p in boxes]
+    legs = [(cyl(0.01, z - 0.02, (x + sx * 0.15, y + sy * 0.2, (z - 0.02) / 2)), leg_mat)
+            for sx in (-1, 1) for sy in (-1, 1)]
+    return parts + legs
+
+
+def make_bins():
+    """robosuite's BinsArena bins: the source bin and the target bin with its four compartments."""
+    robot = Robot("bins_robosuite", "")
+    source = robot.material("bin_source", BIN_SOURCE)
+    target = robot.material("bin_target", BIN_TARGET)
+    leg = robot.material("bin_leg", BIN_LEG)
+    parts = bin_parts(BIN1, source, leg, False) + bin_parts(BIN2, target, leg, True)
+    visuals = [Geom(g.kind, g.dims, g.xyz, g.rpy, mat) for g, mat in parts]
+    collisions = [Geom(g.kind, g.dims, g.xyz, g.rpy) for g, _ in parts]
+    robot.link(Link("bins", 20.0, visuals, collisions))
+    robot.comment = """\
+RoboSuite-style bins (static), robosuite's bins_arena.xml: the pick-place source and target bins.
+Frame: the world frame (the arena's origin on the floor, z up).
+Each bin: floor box 0.4 (x) x 0.5 (y) x 0.04 centred at the bin's position (top at z + 0.02);
+  walls 0.02 thick, 0.1 high from the floor's centre height: 0.42 long at y +-0.25, 0.5 long at
+  x +-0.2; four legs radius 0.01 at (+-0.15, +-0.2) from the floor's underside down to z 0.
+Source bin (light wood) at (%s); target bin (dark wood) at (%s) with two dividers of the same
+  height across its middle (0.4 along x at y 0, 0.5 along y at x 0): four compartments.
+20 kg (static).""" % (vec(BIN1), vec(BIN2))
+    return robot
+
+
+def make_can():
+    radius, height, density = 0.025, 0.08, 100.0
+    mass = PI * radius ** 2 * height * density
+    robot = Robot("can", """\
+RoboSuite-style can (robosuite's CanObject, its mesh's extent): floating cylinder radius 0.025,
+0.08 high, density 100 kg/m^3 (mass %s kg), red.
+Frame: at the cylinder's centre, z along its axis.""" % num(mass))
+    red = robot.material("can_red", CAN_RED)
+    robot.link(Link("can", mass, [cyl(radius, height, mat=red)], [cyl(radius, height)]))
+    return robot
+
+
 def robosuite_objects():
     """{relative path under assets/: Robot} of every RoboSuite-style task object made here."""
     return {
@@ -149,4 +207,6 @@ Frame: origin at the centre of the top surface, z up. Top 0.8 (x) x 0.3 (y) x 0.
         "objects/door_robosuite.urdf": make_door(),
         "objects/peg.urdf": make_peg(),
         "objects/hole_plate.urdf": make_hole_plate(),
+        "objects/bins_robosuite.urdf": make_bins(),
+        "objects/can.urdf": make_can(),
     }
