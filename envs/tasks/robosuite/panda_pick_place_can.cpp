@@ -2,7 +2,6 @@
 
 #include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
-#include "envs/tasks/registry.h"
 #include "envs/tasks/samplers.h"
 
 #include <cmath>
@@ -10,8 +9,9 @@
 namespace mb {
 
 namespace {
-const TaskRegistration kRegistration("robosuite/panda-pick-place-can",
-                                     [] { return std::make_unique<PandaPickPlaceCanTask>(); });
+// Not registered (no TaskRegistration): the privileged-state upper bound is below the 90 % rule
+// (docs/robosuite.md, docs/validity.md), so the task would rank nothing. To measure it, register
+// it here as panda_lift.cpp does.
 
 // robosuite's bins (bins_arena.xml, pick_place.py): bin1 (source) at (0.1, -0.25, 0.8), bin2
 // (target) at (0.1, 0.28, 0.8); floors 0.04 thick centred there (tops at 0.82), walls up to 0.9.
@@ -118,8 +118,9 @@ Eigen::VectorXd PandaPickPlaceCanTask::expertAction() {
   }
   // Let go over the compartment (or the can already in it): open and rise to the carry height.
   if (inCompartment(cp, -0.02)) return expertMove({tp.x(), tp.y(), kCarry}, tilt, 0.5, kGripOpen, 0.5);
-  // Over the can and down onto it in one move (the hover height falls as the tcp lines up), the
-  // gripper closing gradually over the last 2 cm, as panda-lift's.
+  // Over the can and down onto it in one move (the hover height falls as the tcp comes within
+  // 4 cm .. 6 mm of the can's axis), the gripper closing gradually over the last 2 cm, as
+  // panda-lift's.
   const double lateral = (tp.head<2>() - cp.head<2>()).norm();
   const double misalignment = smoothstep(0.006, 0.04, lateral);
   const double from_grasp = std::max(0.0, tp.z() - cp.z()) + 2 * std::max(0.0, lateral - 0.012);
