@@ -4,6 +4,7 @@
 #include "envs/tasks/parts.h"
 #include "envs/tasks/samplers.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mb {
@@ -23,10 +24,12 @@ constexpr double kWallTop = 0.9;     ///< m, world z of the bins' walls and divi
 const Eigen::Vector2d kCompartmentLow(0.1, 0.28);
 const Eigen::Vector2d kCompartmentHigh(0.295, 0.525);
 const Eigen::Vector3d kCompartmentCentre(0.1975, 0.4025, kFloorTop);
-// Where the expert lets go (tcp, m, world): in the compartment's corner nearest the robot, the can
-// 2.5 cm clear of both dividers. The compartment's centre lies 0.86 m from the base horizontally,
-// beyond what the hand reaches pointing down (about 0.81 m at the carry height).
-const Eigen::Vector2d kDropPoint(0.16, 0.345);
+// Where the expert carries the can (tcp, m, world): in the compartment's corner nearest the robot,
+// the can 4 cm clear of the x divider and 3.5 cm of the y divider. The compartment's centre lies
+// 0.86 m from the base horizontally, beyond what the hand reaches pointing down (about 0.816 m at
+// the carry height); this point is 0.812 m from it.
+const Eigen::Vector2d kDropPoint(0.175, 0.35);
+constexpr double kCarry = 0.98;  ///< m, tcp height while carrying: the can's bottom about 4 cm over the walls
 
 // robosuite's "bins" robot offset: base at (-0.5, -0.1), root height 0.912.
 RoboSuiteArm pandaAtBins() {
@@ -60,6 +63,7 @@ PandaPickPlaceCanTask::PandaPickPlaceCanTask()
   building_->bodies[can_].rolling_friction = 0.1;
   info_.cameras = {"agentview"};
   finalizeRoboSuite({binsAgentView()});
+  info_.revision = 3;  // 3: the carry and release of docs/robosuite.md (demos cached before differ)
 }
 
 void PandaPickPlaceCanTask::resetTask(std::mt19937_64& rng) {
@@ -102,30 +106,31 @@ Eigen::VectorXd PandaPickPlaceCanTask::expertAction() {
   // The approach axis kept straight down; the can is round, so the fingers' yaw is free.
   const Eigen::Vector3d tilt = t.linear().col(2).cross(Eigen::Vector3d(0, 0, -1));
   const double to_can = (tp - cp).norm();
-  constexpr double kCarry = 1.0;  // tcp height (m) while carrying: the can's bottom 6 cm over the walls
-  constexpr double kDrop = 0.96;  // tcp height (m) at the release: the can's bottom 2 cm over the dividers
   if (holding(opening, 2 * kRadius, 0.015, to_can, 0.04)) {
     // Up out of the source bin first (the move towards the drop point grows as the can's bottom
-    // clears the walls), over the drop point at the carry height, down to the drop height once
-    // above it, and the gripper opens there.
+    // clears the walls), then over to the drop point at the carry height. The move along y is
+    // capped at a 10 cm lead, so x lines up first and every carry ends along +y on the same line.
+    // The gripper opens as the can's centre passes y 0.325 .. 0.34 (1 .. 2.5 cm of clearance
+    // from the y divider) with its centre past x 0.115 .. 0.125 (over its compartment), so that
+    // an overshoot opens it too.
     const double clear = smoothstep(kWallTop + 0.005, kWallTop + 0.03, cp.z() - kHalfHeight);
-    const Eigen::Vector2d to_drop = kDropPoint - tp.head<2>();
-    const double off = to_drop.norm();
+    Eigen::Vector2d to_drop = kDropPoint - tp.head<2>();
+    to_drop.y() = std::min(to_drop.y(), 0.1);
     const Eigen::Vector2d xy = tp.head<2>() + clear * to_drop;
-    const double z = kDrop + (kCarry - kDrop) * smoothstep(0.02, 0.08, off);
-    const double release = (1 - smoothstep(0.01, 0.03, off)) * (1 - smoothstep(kDrop + 0.01, kDrop + 0.03, tp.z()));
-    return expertMove({xy.x(), xy.y(), z}, tilt, 0.5, 1 - 2 * release, 0.5);
+    const double release = smoothstep(0.325, 0.34, cp.y()) * smoothstep(0.115, 0.125, cp.x());
+    return expertMove({xy.x(), xy.y(), kCarry}, tilt, 0.35, 1 - 2 * release, 0.5);
   }
   // Let go over the compartment (or the can already in it): open and rise to the carry height.
   if (inCompartment(cp, -0.02)) return expertMove({tp.x(), tp.y(), kCarry}, tilt, 0.5, kGripOpen, 0.5);
   // Over the can and down onto it in one move (the hover height falls as the tcp comes within
-  // 4 cm .. 6 mm of the can's axis), the gripper closing gradually over the last 2 cm, as
-  // panda-lift's.
+  // 4 cm .. 6 mm of the can's axis), aiming 2 cm below its centre so that the last centimetres
+  // of the descent stay a large move, the gripper closing gradually from 2.5 cm .. 5 mm above
+  // the centre.
   const double lateral = (tp.head<2>() - cp.head<2>()).norm();
   const double misalignment = smoothstep(0.006, 0.04, lateral);
   const double from_grasp = std::max(0.0, tp.z() - cp.z()) + 2 * std::max(0.0, lateral - 0.012);
-  const double grip = 1 - 2 * smoothstep(0.002, 0.02, from_grasp);
-  return expertMove({cp.x(), cp.y(), cp.z() + 0.08 * misalignment}, tilt, 0.35, grip, 0.3);
+  const double grip = 1 - 2 * smoothstep(0.005, 0.025, from_grasp);
+  return expertMove({cp.x(), cp.y(), cp.z() - 0.02 + 0.08 * misalignment}, tilt, 0.35, grip, 0.3);
 }
 
 }  // namespace mb
