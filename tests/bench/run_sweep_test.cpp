@@ -160,6 +160,7 @@ TEST_F(Sweep, OtherEncoderBatchAndThreadsAgreeWithinBinomialNoise) {
   const nlohmann::json j1 = nlohmann::json::parse(r1.begin()->second), j2 = nlohmann::json::parse(r2.begin()->second);
   const int k1 = j1["successes"], k2 = j2["successes"], n = j1["episodes"];
   ASSERT_EQ(n, 12);
+  std::printf("successes %d and %d of %d\n", k1, k2, n);
   const double diff = std::abs(k1 - k2) / static_cast<double>(n);
   EXPECT_LE(diff, mb::bench::binomialDropBound(k1, n, k2, n, 2.0)) << k1 << " vs " << k2 << " of " << n;
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -90,6 +91,8 @@ TEST(BcPolicy, LearnsAndIsDeterministic) {
   for (Head head : {Head::protocol, Head::r3m}) {
     BcPolicy p1(smallConfig(head)), p2(smallConfig(head));
     const TrainStats s1 = p1.train(demos), s2 = p2.train(demos);
+    std::printf("%s head: loss %.6g -> %.6g (ratio %.4f)\n", to_string(head).c_str(), s1.first_loss, s1.final_loss,
+                s1.final_loss / s1.first_loss);
     EXPECT_LT(s1.final_loss, 0.6 * s1.first_loss) << to_string(head);
     EXPECT_EQ(s1.final_loss, s2.final_loss) << to_string(head);
     const auto a1 = p1.act(demos[0].inputs.data(), 50), a2 = p2.act(demos[0].inputs.data(), 50);

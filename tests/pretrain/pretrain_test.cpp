@@ -25,19 +25,25 @@ namespace mb {
 namespace {
 
 // A synthetic clip dataset of `clips` clips (seeds seed..), made once and shared by the test
-// processes (written under a private name, then renamed into place).
+// processes (written under a private name, then renamed into place). A dataset left by an earlier
+// build is reused only when its first clip equals the one this build makes: the clip generator
+// changed (lighting and textures) without the folder's name, and a stale folder trained on other
+// images than a clean machine's.
 std::string synthDataset(const std::string& name, int clips, int frames, std::uint64_t seed) {
   const fs::path dir = fs::temp_directory_path() / ("mb_pretrain_data_v1_" + name);
+  SynthOptions o;
+  o.frames = frames;
+  o.size = 64;
   if (fs::exists(dir / "dataset.json")) {
     const ClipDataset ds = ClipDataset::open(dir.string());
-    if (static_cast<int>(ds.index().clips.size()) == clips) return dir.string();
+    if (static_cast<int>(ds.index().clips.size()) == clips) {
+      const Clip cached = ds.read(ds.index().clips[0]), made = makeSynthClip(seed, 0, o);
+      if (cached.rgb == made.rgb && cached.points == made.points) return dir.string();
+    }
     fs::remove_all(dir);
   }
   const fs::path tmp = dir.string() + ".tmp" + std::to_string(::getpid());
   fs::remove_all(tmp);
-  SynthOptions o;
-  o.frames = frames;
-  o.size = 64;
   ClipDataset ds = ClipDataset::create(tmp.string(), synthKeypoints(), synthVerbs());
   for (int i = 0; i < clips; ++i) ds.write(makeSynthClip(seed + i, i % 8, o));
   std::error_code ec;
@@ -45,6 +51,9 @@ std::string synthDataset(const std::string& name, int clips, int frames, std::ui
   if (ec) fs::remove_all(tmp);  // another process made it first
   return dir.string();
 }
+
+// Optimizer steps of the held-out motion test.
+constexpr int kMotionSteps = 200;
 
 std::string trainSet() { return synthDataset("train", 48, 12, 0); }
 std::string heldOutSet() { return synthDataset("heldout", 16, 12, 1000); }
@@ -105,7 +114,9 @@ class EveryObjective : public Pretrain, public ::testing::WithParamInterface<Obj
 
 // The objective's loss on fixed batches (same samples and augmentations) is lower after 25 steps
 // than at initialization. MoCo starts from nearly collinear features (loss at chance) and needs
-// more steps to leave them: 100 steps of 16, momentum 0.9, a queue of 16.
+// more steps to leave them: 100 steps of 16, momentum 0.9, a queue of 16. With oneDNN, OpenBLAS
+// and ATen capped to AVX512, AVX2, AVX and SSE4.1 kernels (docs/reliability.md) the smallest fall
+// was VICReg's, 23.02 -> 21.74..22.23, then MoCo's, 2.71 -> 2.37..2.51.
 TEST_P(EveryObjective, LossFallsOnFixedBatches) {
   PretrainOptions o = tiny(GetParam(), "enc.pt");
   const int steps = GetParam() == Objective::mocov2 ? 100 : 25;
@@ -147,25 +158,28 @@ INSTANTIATE_TEST_SUITE_P(All, EveryObjective,
 TEST_F(Pretrain, MotionEncoderBeatsMeanMotionOnHeldOutClips) {
   PretrainOptions o = tiny(Objective::motion, "motion.pt");
   o.data = trainSet();
-  o.steps = 110;
+  o.steps = kMotionSteps;
   o.batch = 16;
   o.head_hidden = 512;
   o.plot = true;
   const PretrainResult r = pretrain(o);
   const MotionEvaluation ev = evaluateMotion(r.state, heldOutSet());
-  std::printf("held-out motion RMSE %.3f cm, mean-motion baseline %.3f cm, no-motion %.3f cm, %lld pairs, %.2f steps/s\n",
-              100 * std::sqrt(ev.mse), 100 * std::sqrt(ev.mean_mse), 100 * std::sqrt(ev.zero_mse),
+  std::printf("held-out motion RMSE %.3f cm, mean-motion baseline %.3f cm, no-motion %.3f cm, MSE ratio %.3f, %lld pairs, "
+              "%.2f steps/s\n",
+              100 * std::sqrt(ev.mse), 100 * std::sqrt(ev.mean_mse), 100 * std::sqrt(ev.zero_mse), ev.mse / ev.mean_mse,
               static_cast<long long>(ev.pairs), r.steps_per_second);
   EXPECT_GT(ev.pairs, 100);
-  // The bound holds with margin on every CPU tried: the MSE ratio to the mean-motion baseline was
-  // 0.80 on an AVX512 EPYC, 0.75 there with oneDNN and OpenBLAS capped to AVX2 kernels
-  // (ONEDNN_MAX_CPU_ISA=AVX2, OPENBLAS_CORETYPE=Haswell), 0.44 in docs/pretrain.md's measurement on
-  // an earlier machine: 110 steps on a few clips are sensitive to each CPU's kernels, and the
-  // earlier bound of 0.75 failed on the first.
-  EXPECT_LT(ev.mse, 0.9 * ev.mean_mse);
+  // Which kernels oneDNN and OpenBLAS pick depends on the CPU (and the thread count), and with them
+  // the order of every sum: the trained network differs in its last bits from the first step, and a
+  // short run ends where those bits steer it, as another seed would. At 110 steps the MSE ratio to
+  // the mean-motion baseline ranged over 0.60-0.86 (seeds 3-6; seed 3 under AVX512, AVX2, AVX and
+  // SSE4.1 kernels, 1 and 2 threads), 0.04 from the bound of 0.9 then; at 200 steps it is 0.63-0.70
+  // for seed 3 on the four kernel sets and 0.61 for seed 5, 0.15 below this bound at the least
+  // (docs/reliability.md, "Training outcomes on other CPUs").
+  EXPECT_LT(ev.mse, 0.85 * ev.mean_mse);
   // Files: CSV with one line per step, the PNG, the encoder checkpoint.
   const std::string csv = slurp(r.loss_csv);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 111);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), kMotionSteps + 1);
   EXPECT_EQ(csv.rfind("step,loss\n1,", 0), 0u);
   ASSERT_FALSE(r.loss_png.empty()) << r.plot_warning;
   EXPECT_EQ(slurp(r.loss_png).substr(1, 3), "PNG");
