@@ -2,6 +2,8 @@
 // motion along an expert rollout, plotted over time beside the true end-effector motion.
 
 #include "bench/command.h"
+
+#include "common/temp_file.h"
 #include "bench/cli/options.h"
 #include "encoder/pretrain/pretrain.h"
 #include "envs/tasks/registry.h"
@@ -69,7 +71,8 @@ void motion(const MotionArgs& a) {
 
   const std::string csv = fs::path(a.out).replace_extension(".csv").string();
   {
-    std::ofstream out(csv + ".tmp");
+    TempFile csv_tmp(csv);
+    std::ofstream out(csv_tmp.path());
     out << "step,pred_x_mm,pred_y_mm,pred_z_mm,true_x_mm,true_y_mm,true_z_mm\n";
     for (int t = 0; t + 1 < n; ++t) {
       Eigen::Vector3d p = Eigen::Vector3d::Zero();
@@ -79,11 +82,12 @@ void motion(const MotionArgs& a) {
       out << t + 1 << "," << 1000 * p.x() << "," << 1000 * p.y() << "," << 1000 * p.z() << "," << 1000 * truth.x() << ","
           << 1000 * truth.y() << "," << 1000 * truth.z() << "\n";
     }
+    out.close();
     if (!out) throw std::runtime_error(csv + ": cannot write");
+    csv_tmp.commit();
   }
-  fs::rename(csv + ".tmp", csv);
 
-  const std::string tmp = a.out + ".tmp.png";
+  const std::string tmp = createTempFile(a.out, ".png");
   std::string script = "set terminal png size 900,750\nset output " + quoted(tmp) +
                        "\nset datafile separator ','\nset multiplot layout 3,1 title " +
                        quoted(a.task + ": predicted (mean of the K hand points) vs true end-effector motion per step") +

@@ -2,6 +2,8 @@
 // rate drops by more than binomial noise explains.
 
 #include "bench/command.h"
+
+#include "common/input_file.h"
 #include "bench/analysis/stats.h"
 #include "bench/pipeline/run_record.h"
 
@@ -42,6 +44,7 @@ std::string keyText(const PoolKey& k) {
 }
 
 std::map<RunKey, Count> readBaseline(const std::string& path) {
+  requireRegularFile(path, "baseline");
   std::ifstream f(path);
   if (!f) throw std::runtime_error("baseline " + path + ": cannot read");
   nlohmann::json j;

@@ -60,7 +60,14 @@ void synth(const SynthArgs& a) {
       if (!error.empty()) break;
       clip = std::move(made[i]);
     }
-    dataset.write(*clip);
+    try {
+      dataset.write(*clip);
+    } catch (const std::exception& e) {  // stop the workers and join them (leaving them joinable aborted)
+      std::lock_guard<std::mutex> lock(mutex);
+      error = e.what();
+      next = a.clips;
+      break;
+    }
     progress.advance();
   }
   for (auto& t : pool) t.join();

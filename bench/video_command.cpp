@@ -1,6 +1,8 @@
 // `bench video`: one expert episode as an MP4 file.
 
 #include "bench/command.h"
+
+#include "common/temp_file.h"
 #include "bench/cli/options.h"
 #include "envs/tasks/registry.h"
 
@@ -26,12 +28,6 @@ struct VideoArgs {
   uint64_t seed = 0;
 };
 
-/// out/name.mp4 -> out/name.tmp.mp4 (the container is chosen from the extension).
-std::string tempName(const fs::path& out) {
-  fs::path tmp = out;
-  tmp.replace_filename(out.stem().string() + ".tmp" + out.extension().string());
-  return tmp.string();
-}
 
 void run(const VideoArgs& args) {
   RenderOptions options = args.view.renderOptions();
@@ -56,13 +52,16 @@ void run(const VideoArgs& args) {
 
   std::error_code ec;
   if (out.has_parent_path() && !fs::exists(out.parent_path(), ec)) fs::create_directories(out.parent_path(), ec);
-  const std::string tmp = tempName(out);
-  if (std::FILE* probe = std::fopen(tmp.c_str(), "wb")) {
-    std::fclose(probe);
-    std::remove(tmp.c_str());
-  } else {
-    throw std::runtime_error("cannot write '" + tmp + "': " + std::strerror(errno));
-  }
+  // out/name.mp4 -> out/name.mp4.tmp.<pid>.<n>.mp4, created exclusively (the container is chosen
+  // from the extension); removed unless the video is complete.
+  const std::string tmp = createTempFile(out.string(), out.extension().string());
+  struct Cleanup {
+    std::string path;
+    bool keep = false;
+    ~Cleanup() {
+      if (!keep) std::remove(path.c_str());
+    }
+  } cleanup{tmp};
   const int fourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
   const cv::Size size(options.width, options.height);
   cv::VideoWriter writer;
@@ -71,13 +70,6 @@ void run(const VideoArgs& args) {
   if (!writer.isOpened())
     throw std::runtime_error("cannot open video file '" + tmp + "' for writing (mp4v, " + std::to_string(options.width) +
                              "x" + std::to_string(options.height) + "): check that the directory is writable");
-  struct Cleanup {  // removes the temporary file unless the video is complete
-    std::string path;
-    bool keep = false;
-    ~Cleanup() {
-      if (!keep) std::remove(path.c_str());
-    }
-  } cleanup{tmp};
 
   // An observation camera comes with each observation; any other camera is rendered on demand.
   const bool observed = std::find(info.cameras.begin(), info.cameras.end(), camera) != info.cameras.end();
@@ -119,7 +111,7 @@ CommandRegistration reg([](CLI::App& app) {
   args->view.addTo(*cmd);
   cmd->add_option("--seed", args->seed, "episode seed passed to reset()")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--camera", args->camera, "camera to film (default: the task's first observation camera)");
-  cmd->add_option("--out", args->out, "output .mp4 file (written to <name>.tmp.mp4, renamed when complete)")->required();
+  cmd->add_option("--out", args->out, "output .mp4 file (written to NAME.tmp.<pid>.<n>.mp4, renamed when complete)")->required();
   cmd->footer("One frame after reset and one after each policy step, at 1 / (env step seconds * action repeat) fps,\n"
               "codec mp4v.");
   cmd->callback([args]() { run(*args); });

@@ -35,6 +35,14 @@ inline int createExclusive(const std::string& path) {
   return fd;
 }
 
+/// Creates a fresh temporary file beside `path` (uniqueTempPath, exclusively) and returns its
+/// name, closed, for writers that open files by name and are removed by their caller on failure.
+inline std::string createTempFile(const std::string& path, const std::string& suffix = "") {
+  const std::string name = uniqueTempPath(path, suffix);
+  ::close(createExclusive(name));
+  return name;
+}
+
 /// Writes all of `size` bytes to `fd`; false (errno set) when a write fails (a full disk).
 inline bool writeAll(int fd, const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);

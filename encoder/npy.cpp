@@ -1,5 +1,10 @@
 #include "encoder/npy.h"
 
+#include "common/temp_file.h"
+
+#include "common/input_file.h"
+#include "common/parse_number.h"
+
 #include <cstring>
 #include <filesystem>
 #include <regex>
@@ -29,7 +34,7 @@ std::string npy_header(std::int64_t rows, std::int64_t dim) {
 }  // namespace
 
 NpyWriter::NpyWriter(const std::string& path, std::int64_t dim)
-    : path_(path), tmp_(path + ".tmp"), out_(tmp_, std::ios::binary | std::ios::trunc), dim_(dim) {
+    : path_(path), tmp_(createTempFile(path)), out_(tmp_, std::ios::binary | std::ios::trunc), dim_(dim) {
   if (!out_) throw std::runtime_error("cannot create " + tmp_);
   const std::string h = npy_header(0, dim);
   out_.write(h.data(), static_cast<std::streamsize>(h.size()));
@@ -68,6 +73,7 @@ void writeNpy(const std::string& path, const Features& f) {
 }
 
 Features readNpy(const std::string& path) {
+  const std::uintmax_t file_size = requireRegularFile(path, "npy file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("npy file " + path + ": cannot open");
   char pre[10];
@@ -83,8 +89,14 @@ Features readNpy(const std::string& path) {
     throw std::runtime_error("npy file " + path + ": not a 2-D array (header " + header + ")");
   }
   Features f;
-  f.rows = std::stoll(m[1]);
-  f.dim = std::stoll(m[2]);
+  const std::string where = "npy file " + path;
+  f.rows = parseInteger(m[1].str(), 0, std::int64_t(1) << 40, "shape[0]", where);
+  f.dim = parseInteger(m[2].str(), 0, std::int64_t(1) << 20, "shape[1]", where);
+  // The shape is checked against the file's size before the rows are allocated.
+  const std::uintmax_t data = file_size - 10 - len;
+  if (static_cast<std::uintmax_t>(f.rows) * static_cast<std::uintmax_t>(f.dim) * sizeof(float) > data)
+    throw std::runtime_error(where + ": shape (" + m[1].str() + ", " + m[2].str() + ") needs more than the " +
+                             std::to_string(data) + " data bytes in the file");
   f.values.resize(static_cast<std::size_t>(f.rows * f.dim));
   if (!in.read(reinterpret_cast<char*>(f.values.data()), static_cast<std::streamsize>(f.values.size() * sizeof(float)))) {
     throw std::runtime_error("npy file " + path + ": truncated data (expected " + std::to_string(f.rows) + " x " + std::to_string(f.dim) + " float32)");

@@ -17,19 +17,19 @@ void writeNpy(const std::string& path, const Features& f);
 Features readNpy(const std::string& path);
 
 /// Writes a float32 .npy file of `dim` columns block of rows by block, so that large outputs need
-/// not be held in memory. Rows go to `path`.tmp; close() writes the row count into the header and
+/// not be held in memory. Rows go to `path`.tmp.<pid>.<n> (created exclusively); close() writes the row count into the header and
 /// renames it to `path`, so a failed or killed writer never leaves a `path` that loads.
 class NpyWriter {
  public:
-  /// Creates `path`.tmp; throws std::runtime_error when it cannot be created.
+  /// Creates the temporary file; throws std::runtime_error when it cannot be created.
   NpyWriter(const std::string& path, std::int64_t dim);
-  /// Removes `path`.tmp unless close() succeeded.
+  /// Removes the temporary file unless close() succeeded.
   ~NpyWriter();
   NpyWriter(const NpyWriter&) = delete;
   NpyWriter& operator=(const NpyWriter&) = delete;
   /// Appends f.rows rows; throws std::runtime_error when f.dim differs from dim or on I/O errors.
   void append(const Features& f);
-  /// Writes the final header, closes and renames `path`.tmp to `path`; throws std::runtime_error on
+  /// Writes the final header, closes and renames the temporary file to `path`; throws std::runtime_error on
   /// I/O errors.
   void close();
   /// Rows appended so far.

@@ -1,6 +1,9 @@
 // The ResNet encoder behind every spec of makeEncoder: libtorch model (reference, CUDA) plus the
 // oneDNN engine on CPU, the registry, fingerprints and project checkpoints.
 
+#include "common/parse_number.h"
+
+#include "common/temp_file.h"
 #include "encoder/checkpoint.h"
 #include "encoder/cpu_threads.h"
 #include "encoder/encoder.h"
@@ -289,8 +292,9 @@ std::unique_ptr<Encoder> makeEncoder(const std::string& spec_in, const EncoderOp
   if (opts.input_size == 0) opts.input_size = size;
   try {
     if (std::regex_match(spec, m, std::regex(R"(resnet(\d+):random(?::(\d+))?)"))) {
-      const ResNetArch arch = resnetArch(std::stoi(m[1]));
-      const std::uint64_t seed = m[2].matched ? std::stoull(m[2]) : 0;
+      const std::string where = "encoder spec '" + spec_in + "'";  // std::stoull said only "stoull"
+      const ResNetArch arch = resnetArch(static_cast<int>(parseInteger(m[1].str(), 0, 1000, "ResNet depth", where)));
+      const std::uint64_t seed = m[2].matched ? parseUnsigned(m[2].str(), "seed", where) : 0;
       ResNet model(arch);
       model->initRandom(seed);
       return std::make_unique<ResNetEncoder>(spec, model, torch::Tensor(), torch::Tensor(), opts, 224);
@@ -328,14 +332,10 @@ void saveEncoderCheckpoint(const Encoder& encoder, const std::string& path) {
   root.insert("input_size", static_cast<std::int64_t>(e->inputSize()));
   root.insert("backbone", backbone);
   const std::vector<char> bytes = torch::pickle_save(root);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create " + tmp);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw std::runtime_error("write error on " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  TempFile tmp(path);
+  if (!writeAll(tmp.fd(), bytes.data(), bytes.size()))
+    throw std::runtime_error("cannot write " + tmp.path() + ": " + std::strerror(errno));
+  tmp.commit();
 }
 
 }  // namespace mb

@@ -2,6 +2,8 @@
 
 #include "policy/bc_policy.h"
 
+#include "common/temp_file.h"
+
 #include "encoder/cpu_threads.h"
 
 #include <torch/torch.h>
@@ -403,18 +405,15 @@ void BcPolicy::save(const std::string& path) const {
   torch::serialize::OutputArchive weights;
   impl_->net->save(weights);
   archive.write("net", weights);
-  const std::string tmp = path + ".tmp";
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
+  TempFile tmp(path);  // removed unless renamed
   try {
-    archive.save_to(tmp);
+    archive.save_to(tmp.path());
   } catch (const std::exception& e) {
-    std::filesystem::remove(tmp);
     throw std::runtime_error("policy: cannot write " + path + ": " + e.what());
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("policy: cannot rename " + tmp + " to " + path + ": " + ec.message());
+  tmp.commit();
 }
 
 std::unique_ptr<BcPolicy> BcPolicy::load(const std::string& path) {

@@ -1,5 +1,7 @@
 #include "bench/pipeline/run_config.h"
 
+#include "common/input_file.h"
+
 #include "envs/physics/sim_state.h"
 #include "envs/renderer/view.h"
 
@@ -296,6 +298,11 @@ RunConfig loadRunConfig(const std::string& path, const std::vector<std::pair<std
   if (!path.empty()) {
     YAML::Node root;
     try {
+      requireRegularFile(path, "config");
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(e.what());  // config errors are invalid_argument, as below
+    }
+    try {
       root = YAML::LoadFile(path);
     } catch (const YAML::BadFile&) {
       throw std::invalid_argument("config " + path + ": cannot read the file");
@@ -305,19 +312,25 @@ RunConfig loadRunConfig(const std::string& path, const std::vector<std::pair<std
     if (!root.IsNull()) {
       if (!root.IsMap()) throw std::invalid_argument("config " + path + ": expected a map of keys to values");
       // yaml-cpp keeps both entries of a repeated key and the later silently wins: refuse it.
+      // A key that is a list or map ("? [a, b]") failed as yaml-cpp's bare "bad conversion".
+      const auto keyOf = [&](const YAML::Node& k, const std::string& parent) {
+        if (!k.IsScalar())
+          throw std::invalid_argument("config " + path + ": line " + std::to_string(k.Mark().line + 1) + ": a key" +
+                                      (parent.empty() ? "" : " under '" + parent + "'") + " is a list or map, not a name");
+        return k.Scalar();
+      };
       std::set<std::string> seen;
       for (const auto& kv : root) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = keyOf(kv.first, "");
         if (!seen.insert(key).second) throw std::invalid_argument("config " + path + ": key '" + key + "' appears twice");
         if (kv.second.IsMap()) {
           std::set<std::string> inner;
           for (const auto& sub : kv.second)
-            if (!inner.insert(sub.first.as<std::string>()).second)
-              throw std::invalid_argument("config " + path + ": key '" + key + "." + sub.first.as<std::string>() +
-                                          "' appears twice");
+            if (!inner.insert(keyOf(sub.first, key)).second)
+              throw std::invalid_argument("config " + path + ": key '" + key + "." + sub.first.Scalar() + "' appears twice");
         }
       }
-      for (const auto& kv : root) apply(c, "config " + path, kv.first.as<std::string>(), kv.second);
+      for (const auto& kv : root) apply(c, "config " + path, kv.first.Scalar(), kv.second);
     }
   }
   for (const auto& [key, text] : overrides) {
@@ -339,6 +352,7 @@ std::string resolveConfigPath(const std::string& name_or_path) {
     const fs::path p = fs::path(MB_CONFIG_DIR) / (name_or_path + ".yaml");
     if (fs::exists(p)) return p.string();
   }
+  if (fs::is_directory(name_or_path)) throw std::invalid_argument("config " + name_or_path + ": is a folder, not a file");
   throw std::invalid_argument("config " + name_or_path + ": no such file (nor " + MB_CONFIG_DIR + "/" + name_or_path +
                               ".yaml)");
 }

@@ -1,5 +1,7 @@
 #include "bench/pipeline/run_record.h"
 
+#include "common/input_file.h"
+
 #include "bench/cli/options.h"
 
 #include <nlohmann/json.hpp>
@@ -148,6 +150,7 @@ std::string policyPath(const std::string& out_dir, const std::string& encoder, c
 }
 
 RunRecord readRecord(const std::string& path) {
+  requireRegularFile(path, "record");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error("record " + path + ": cannot read");
   std::ostringstream text;

@@ -1,5 +1,8 @@
 #include "encoder/datasets/clip_dataset.h"
 
+#include "common/input_file.h"
+#include "common/temp_file.h"
+
 #include <H5Cpp.h>
 #include <nlohmann/json.hpp>
 
@@ -126,8 +129,10 @@ ClipDataset ClipDataset::create(const std::string& dir, int keypoints, const std
 
 ClipDataset ClipDataset::open(const std::string& dir) {
   const std::string file = (fs::path(dir) / "dataset.json").string();
+  if (!fs::exists(file)) throw std::runtime_error(file + ": not found (not a clip dataset folder)");
+  requireRegularFile(file, "clip index");
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(file + ": not found (not a clip dataset folder)");
+  if (!in) throw std::runtime_error(file + ": cannot be opened");
   nlohmann::json j;
   try {
     in >> j;
@@ -158,13 +163,11 @@ void ClipDataset::writeIndex() const {
   j["verbs"] = index_.verbs;
   j["clips"] = index_.clips;
   const fs::path file = fs::path(dir_) / "dataset.json";
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(1) << "\n";
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
-  }
-  fs::rename(tmp, file);
+  TempFile tmp(file.string());
+  const std::string text = j.dump(1) + "\n";
+  if (!writeAll(tmp.fd(), text.data(), text.size()))
+    throw std::runtime_error(tmp.path() + ": cannot write: " + std::strerror(errno));
+  tmp.commit();
 }
 
 void ClipDataset::write(const Clip& clip) {
@@ -176,10 +179,15 @@ void ClipDataset::write(const Clip& clip) {
   if (clip.verb_class >= static_cast<int>(index_.verbs.size()) || index_.verbs[clip.verb_class] != clip.verb)
     throw std::runtime_error(file + ": verb '" + clip.verb + "' is not class " + std::to_string(clip.verb_class) +
                              " of the dataset's vocabulary");
-  const std::string tmp = file + ".tmp";
+  // Built in memory (HDF5's core driver) and written out here: HDF5 writing to a full disk failed
+  // in its own close, silently from a destructor, and the damaged file was renamed into place.
+  TempFile tmp(file);
+  std::vector<char> image;
   try {
     H5::Exception::dontPrint();
-    H5::H5File f(tmp, H5F_ACC_TRUNC);
+    H5::FileAccPropList memory;
+    memory.setCore(1 << 20, false);
+    H5::H5File f(tmp.path(), H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, memory);
     const hsize_t n = clip.frames, h = clip.height, w = clip.width, k = clip.keypoints;
     writeDataset(f, "frames", H5::PredType::NATIVE_UINT8, {n, h, w, 3}, clip.rgb.data(), true);
     if (!clip.rgb_no_hand.empty())
@@ -194,10 +202,19 @@ void ClipDataset::write(const Clip& clip) {
     writeDoubleAttr(f, "fy", clip.fy);
     writeDoubleAttr(f, "cx", clip.cx);
     writeDoubleAttr(f, "cy", clip.cy);
+    f.flush(H5F_SCOPE_GLOBAL);
+    const ssize_t size = H5Fget_file_image(f.getId(), nullptr, 0);
+    if (size < 0) throw H5::FileIException("H5Fget_file_image", "cannot get the file's bytes");
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(f.getId(), image.data(), image.size()) != size)
+      throw H5::FileIException("H5Fget_file_image", "cannot get the file's bytes");
+    f.close();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(tmp + ": cannot write clip: " + e.getDetailMsg());
+    throw std::runtime_error(file + ": cannot write clip: " + e.getDetailMsg());
   }
-  fs::rename(tmp, file);
+  if (!writeAll(tmp.fd(), image.data(), image.size()))
+    throw std::runtime_error(file + ": cannot write " + tmp.path() + " (removed): " + std::strerror(errno));
+  tmp.commit();
   if (std::find(index_.clips.begin(), index_.clips.end(), clip.id) == index_.clips.end()) index_.clips.push_back(clip.id);
   writeIndex();
 }

@@ -1,5 +1,7 @@
 #include "encoder/pretrain/export_backbone.h"
 
+#include "common/temp_file.h"
+
 #include "encoder/encoder.h"
 
 #include <torch/torch.h>
@@ -20,24 +22,15 @@ void exportBackbone(const ResNet& backbone, int size, int threads, const std::st
   root.insert("input_size", static_cast<std::int64_t>(size));
   root.insert("backbone", tensors);
   const std::vector<char> bytes = torch::pickle_save(root);
-  const std::string tmp = path + ".export.tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create " + tmp);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw std::runtime_error("write error on " + tmp);
-  }
+  TempFile exported(path, ".export");  // the backbone as written, read back below through makeEncoder
+  if (!writeAll(exported.fd(), bytes.data(), bytes.size()) || !exported.closeFd())
+    throw std::runtime_error("cannot write " + exported.path() + ": " + std::strerror(errno));
+  const std::string& tmp = exported.path();
   EncoderOptions o;
   o.threads = threads;
   o.input_size = size;
-  try {
-    const auto encoder = makeEncoder("motion=" + tmp, o);
-    saveEncoderCheckpoint(*encoder, path);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  std::remove(tmp.c_str());
+  const auto encoder = makeEncoder("motion=" + tmp, o);
+  saveEncoderCheckpoint(*encoder, path);  // `exported` is removed on return or on an exception
 }
 
 }  // namespace mb::pretraining

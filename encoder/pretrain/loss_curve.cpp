@@ -2,6 +2,8 @@
 
 #include "encoder/pretrain/pretrain.h"
 
+#include "common/temp_file.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -12,7 +14,8 @@
 namespace mb {
 
 void writeLossCsv(const std::vector<float>& losses, const std::string& path) {
-  const std::string tmp = path + ".tmp";
+  TempFile temp(path);
+  const std::string& tmp = temp.path();
   {
     std::ofstream out(tmp, std::ios::trunc);
     if (!out) throw std::runtime_error("cannot create " + tmp);
@@ -22,9 +25,10 @@ void writeLossCsv(const std::vector<float>& losses, const std::string& path) {
       std::snprintf(line, sizeof line, "%zu,%.9g\n", i + 1, static_cast<double>(losses[i]));
       out << line;
     }
+    out.close();
     if (!out) throw std::runtime_error("write error on " + tmp);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  temp.commit();
 }
 
 namespace {
@@ -44,10 +48,14 @@ void writeLossPlot(const std::vector<float>& losses, const std::string& title, c
   if (losses.empty()) throw std::runtime_error("no losses to plot for " + path);
   bool positive = true;
   for (float l : losses) positive = positive && std::isfinite(l) && l > 0;
-  const std::string data = path + ".dat.tmp", tmp = path + ".tmp";
+  const std::string data = createTempFile(path, ".dat"), tmp = createTempFile(path);
   {
     std::ofstream out(data, std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create " + data);
+    if (!out) {
+      std::remove(data.c_str());
+      std::remove(tmp.c_str());
+      throw std::runtime_error("cannot create " + data);
+    }
     // The curve and a running mean over ~2 % of the run (at least 5 steps).
     const std::size_t window = std::max<std::size_t>(5, losses.size() / 50);
     double sum = 0;
@@ -65,6 +73,7 @@ void writeLossPlot(const std::vector<float>& losses, const std::string& title, c
   FILE* gp = popen("gnuplot 2>&1", "w");
   if (!gp) {
     std::remove(data.c_str());
+    std::remove(tmp.c_str());
     throw std::runtime_error("cannot start gnuplot for " + path);
   }
   std::fwrite(script.data(), 1, script.size(), gp);

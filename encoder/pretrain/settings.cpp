@@ -1,5 +1,9 @@
 #include "encoder/pretrain/settings.h"
 
+#include "common/parse_number.h"
+
+#include <climits>
+
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -36,26 +40,26 @@ RunSettings RunSettings::parse(const std::string& text, const std::string& where
   try {
     c.objective = parseObjective(get("objective"));
     c.mark = get("mark") == "1";
-    c.depth = std::stoi(get("depth"));
-    c.batch = std::stoi(get("batch"));
-    c.size = std::stoi(get("size"));
-    c.keypoints = std::stoi(get("keypoints"));
-    c.verbs = std::stoi(get("verbs"));
-    c.threads = std::stoi(get("threads"));
-    c.seed = std::stoull(get("seed"));
+    c.depth = static_cast<int>(parseInteger(get("depth"), INT_MIN, INT_MAX, "depth", where));
+    c.batch = static_cast<int>(parseInteger(get("batch"), INT_MIN, INT_MAX, "batch", where));
+    c.size = static_cast<int>(parseInteger(get("size"), INT_MIN, INT_MAX, "size", where));
+    c.keypoints = static_cast<int>(parseInteger(get("keypoints"), INT_MIN, INT_MAX, "keypoints", where));
+    c.verbs = static_cast<int>(parseInteger(get("verbs"), INT_MIN, INT_MAX, "verbs", where));
+    c.threads = static_cast<int>(parseInteger(get("threads"), INT_MIN, INT_MAX, "threads", where));
+    c.seed = parseUnsigned(get("seed"), "seed", where);
     c.optimizer = get("optimizer");
-    c.lr = std::stod(get("lr"));
-    c.weight_decay = std::stod(get("weight_decay"));
-    c.head_hidden = std::stoi(get("head_hidden"));
-    c.moco_queue = std::stoi(get("moco_queue"));
-    c.moco_dim = std::stoi(get("moco_dim"));
-    c.vicreg_expander = std::stoi(get("vicreg_expander"));
-    c.moco_momentum = std::stod(get("moco_momentum"));
-    c.moco_temperature = std::stod(get("moco_temperature"));
-    c.vip_gamma = std::stod(get("vip_gamma"));
+    c.lr = parseFinite(get("lr"), "lr", where);
+    c.weight_decay = parseFinite(get("weight_decay"), "weight_decay", where);
+    c.head_hidden = static_cast<int>(parseInteger(get("head_hidden"), INT_MIN, INT_MAX, "head_hidden", where));
+    c.moco_queue = static_cast<int>(parseInteger(get("moco_queue"), INT_MIN, INT_MAX, "moco_queue", where));
+    c.moco_dim = static_cast<int>(parseInteger(get("moco_dim"), INT_MIN, INT_MAX, "moco_dim", where));
+    c.vicreg_expander = static_cast<int>(parseInteger(get("vicreg_expander"), INT_MIN, INT_MAX, "vicreg_expander", where));
+    c.moco_momentum = parseFinite(get("moco_momentum"), "moco_momentum", where);
+    c.moco_temperature = parseFinite(get("moco_temperature"), "moco_temperature", where);
+    c.vip_gamma = parseFinite(get("vip_gamma"), "vip_gamma", where);
   } catch (const std::logic_error& e) {
     throw std::runtime_error(where + ": bad run settings (" + e.what() + ")");
-  }
+  }  // a number that does not parse is a runtime_error naming the field
   return c;
 }
 

@@ -1,5 +1,7 @@
 #include "encoder/pretrain/trainer.h"
 
+#include "common/temp_file.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -98,13 +100,13 @@ void Trainer::save(const std::string& path, int step, const std::vector<float>& 
   rng << rng_;
   ar.write("rng", c10::IValue(rng.str()));
   ar.write("losses", torch::tensor(losses.empty() ? std::vector<float>{} : losses, torch::kFloat32));
-  const std::string tmp = path + ".tmp";
+  TempFile tmp(path);
   try {
-    ar.save_to(tmp);
+    ar.save_to(tmp.path());
   } catch (const c10::Error& e) {
-    throw std::runtime_error("cannot write " + tmp + ": " + firstLine(e.what()));
+    throw std::runtime_error("cannot write " + tmp.path() + ": " + firstLine(e.what()));
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  tmp.commit();
 }
 
 int Trainer::load(torch::serialize::InputArchive& ar, std::vector<float>& losses, const std::string& path) {

@@ -148,7 +148,7 @@ TEST(BenchCli, UnwritableOutput) {
   EXPECT_FAILS_WITH(bench(std::string("render --task ") + kTask + " --size 32 --out '" + (blocker / "png").string() + "'"),
                     (blocker / "png").string());
   EXPECT_FAILS_WITH(bench(std::string("video --task ") + kTask + " --size 32 --out '" + (blocker / "v.mp4").string() + "'"),
-                    "v.tmp.mp4");
+                    "cannot create " + (blocker / "v.mp4.tmp.").string());
   fs::remove_all(dir);
 }
 

@@ -57,4 +57,20 @@ TEST(FullDisk, DemoFileWithinTheLimitIsWritten) {
   fs::remove_all(dir);
 }
 
+// Clip files were written by HDF5 and closed in a destructor that only printed its failure, so a
+// clip cut short by a full disk was renamed into the dataset; bench synth then aborted (exit 134)
+// with its worker threads still running.
+TEST(FullDisk, ClipThatDoesNotFitIsAnErrorAndLeavesNoTemporaryFile) {
+  const fs::path dir = tempDir("synth");
+  const auto run = mb::testing::runCommandWithFileLimit(
+      std::string("'") + MB_BENCH_EXE + "' synth --clips 2 --frames 8 --size 64 --threads 1 --out '" + (dir / "c").string() + "'",
+      20000);
+  EXPECT_EQ(run.status, 1) << run.output;
+  EXPECT_NE(run.output.find("File too large"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find((dir / "c" / "clips").string()), std::string::npos) << run.output;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -88,6 +88,27 @@ TEST(RunConfig, BadKeysAndValuesNameTheKey) {
   EXPECT_THROW(resolveConfigPath("/no/such/config.yaml"), std::invalid_argument);
 }
 
+// A key that is a list or map gave yaml-cpp's bare "bad conversion"; a folder as the config named
+// nothing useful. Both name the file (and the line).
+TEST(RunConfig, KeysThatAreNoNamesAndFoldersNameTheFile) {
+  for (const char* text : {"? [a, b]\n: 1\n", "demos:\n  ? [a]\n  : 1\n", "train_steps:\n  ? {x: 1}\n  : 5\n"}) {
+    const std::string path = writeYaml("complex", text);
+    const std::string e = errorOf(path);
+    EXPECT_NE(e.find("config " + path + ": line "), std::string::npos) << e;
+    EXPECT_NE(e.find("is a list or map, not a name"), std::string::npos) << e;
+  }
+  const fs::path dir = fs::temp_directory_path() / ("mb_cfg_dir_" + std::to_string(::getpid()) + ".yaml");
+  fs::create_directories(dir);
+  EXPECT_NE(errorOf(dir.string()).find("config " + dir.string() + ": is a folder"), std::string::npos) << errorOf(dir.string());
+  try {
+    resolveConfigPath(dir.string());
+    ADD_FAILURE() << "a folder resolved as a config";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, not a file"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(RunConfig, ShippedConfigsLoad) {
   for (const char* name : {"paper", "quick", "ci", "temp", "mark", "no-robot", "act", "r3m"}) {
     EXPECT_NO_THROW(loadRunConfig(resolveConfigPath(std::string(MB_SOURCE_DIR) + "/bench/configs/" + name + ".yaml"), {}))

@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
+#include <unistd.h>
 #include <string>
 
 namespace {
@@ -96,6 +99,38 @@ TEST(RunRecord, LegacyNewerAndBadRecords) {
   }
   EXPECT_THROW(mb::bench::parseRecord("{\"encoder\": ", "cut.json"), std::runtime_error);
   EXPECT_EQ(mb::bench::runFileStem("no-robot", "mark", 10, 2), "no-robot_mark_d10_s2");
+}
+
+// Records are written through an exclusively created, uniquely named temporary file: a file or
+// symbolic link planted at the old fixed name PATH.tmp is neither followed nor removed, and
+// nothing is left beside the record. A folder named as a record is an error naming it.
+TEST(RunRecord, AtomicWriteIgnoresPlantedTemporaryNamesAndFoldersAreRefused) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("mb_record_tmp_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path victim = dir / "victim", record = dir / "r.json";
+  std::ofstream(victim) << "keep";
+  fs::create_symlink(victim, record.string() + ".tmp");
+  mb::bench::writeFileAtomic(record.string(), "{}");
+  mb::bench::writeFileAtomic(record.string(), "{\"a\": 1}");
+  std::ifstream v(victim), r(record);
+  std::string vtext, rtext;
+  std::getline(v, vtext);
+  std::getline(r, rtext);
+  EXPECT_EQ(vtext, "keep");
+  EXPECT_EQ(rtext, "{\"a\": 1}");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 3) << "victim, the planted link and the record only";
+  fs::create_directories(dir / "d.json");
+  try {
+    mb::bench::readRecord((dir / "d.json").string());
+    ADD_FAILURE() << "a folder read as a record";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("record " + (dir / "d.json").string() + ": is a folder"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(RunRecord, RecordAndPolicyFilesAreNamedAlike) {

@@ -164,6 +164,13 @@ TEST(BadSpec, NamesTheSpecAndTheForms) {
   EXPECT_NE(errorOf("alexnet:random").find("is not one of"), std::string::npos);
   EXPECT_NE(errorOf("resnet19:random").find("unknown ResNet depth 19"), std::string::npos);
   EXPECT_NE(errorOf("clip=/x.pth").find("unknown checkpoint format 'clip'"), std::string::npos);
+  // std::stoull's message was "stoull".
+  EXPECT_NE(errorOf("resnet18:random:99999999999999999999999")
+                .find("encoder spec 'resnet18:random:99999999999999999999999': seed '99999999999999999999999' is above 2^64-1"),
+            std::string::npos)
+      << errorOf("resnet18:random:99999999999999999999999");
+  EXPECT_NE(errorOf("resnet99999999999:random").find("ResNet depth '99999999999' is outside 0..1000"), std::string::npos)
+      << errorOf("resnet99999999999:random");
 }
 
 TEST(Determinism, SameFeaturesOnEveryRunAndInstance) {

@@ -174,6 +174,46 @@ TEST(ImageIo, HugeOrDamagedImageIsAnErrorNamingTheFile) {
   fs::remove_all(dir);
 }
 
+// A header claiming more rows than the file holds was allocated first (std::bad_alloc or a length
+// error); a folder named as the file gave basic_filebuf's "Is a directory".
+TEST(Npy, ShapeBeyondTheFileAndFoldersAreErrorsNamingTheFile) {
+  const fs::path dir = fs::temp_directory_path() / ("mb_npy_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "a.npy").string();
+  writeNpy(path, Features{std::vector<float>(6, 1.f), 2, 3});
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const auto at = bytes.find("(2, 3)");
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, 6, "(4000000000000, 3)");
+  bytes.erase(at + 21, 12);  // 12 of the padding spaces after "), }": the header keeps its length
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    readNpy(path);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("npy file " + path + ": shape[0] '4000000000000' is outside"), std::string::npos) << e.what();
+  }
+  bytes.replace(at, 18, "(400000000000, 3) ");
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  try {
+    readNpy(path);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("needs more than the 24 data bytes"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(readNpy(dir.string()), std::runtime_error);
+  try {
+    readNpy(dir.string());
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("npy file " + dir.string() + ": is a folder"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(ImageIo, DemonstrationFile) {
   const std::string path = fixtures().file("demos.hdf5");
   EXPECT_EQ(demoNames(path), (std::vector<std::string>{"demo_0", "demo_5"}));
