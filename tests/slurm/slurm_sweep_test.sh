@@ -74,6 +74,14 @@ for _ in $(seq 3000); do
   sleep 0.2
 done
 [ "$state" = RUNNING ] || fail "task ${job}_1 did not start"
+# SLURM reports RUNNING once the task is allocated, before slurmd has started its script; a
+# cancel that arrives in between is recorded (CANCELLED) but the script still starts and runs to
+# the end. Cancel only once the cell's own process runs (the script execs `bench run ... --cell 1`).
+for _ in $(seq 3000); do
+  pgrep -f -- "--out $work/slurm --cell 1\$" >/dev/null && break
+  sleep 0.05
+done
+pgrep -f -- "--out $work/slurm --cell 1\$" >/dev/null || fail "the process of cell 1 did not start"
 scancel "${job}_1"
 wait_job "$job"
 status="$("$bench" status "$work/slurm")"
