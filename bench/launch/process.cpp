@@ -1,5 +1,6 @@
 #include "bench/launch/process.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
