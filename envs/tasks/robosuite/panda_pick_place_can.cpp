@@ -63,7 +63,7 @@ PandaPickPlaceCanTask::PandaPickPlaceCanTask()
   building_->bodies[can_].rolling_friction = 0.1;
   info_.cameras = {"agentview"};
   finalizeRoboSuite({binsAgentView()});
-  info_.revision = 3;  // 3: the carry and release of docs/robosuite.md (demos cached before differ)
+  info_.revision = 4;  // 4: the release ramp of docs/robosuite.md (demos cached before differ)
 }
 
 void PandaPickPlaceCanTask::resetTask(std::mt19937_64& rng) {
@@ -110,14 +110,15 @@ Eigen::VectorXd PandaPickPlaceCanTask::expertAction() {
     // Up out of the source bin first (the move towards the drop point grows as the can's bottom
     // clears the walls), then over to the drop point at the carry height. The move along y is
     // capped at a 10 cm lead, so x lines up first and every carry ends along +y on the same line.
-    // The gripper opens as the can's centre passes y 0.325 .. 0.34 (1 .. 2.5 cm of clearance
-    // from the y divider) with its centre past x 0.115 .. 0.125 (over its compartment), so that
-    // an overshoot opens it too.
+    // The gripper's command ramps from closed to open as the can's centre passes y 0.28 .. 0.36
+    // (over two policy steps of the carry), crossing the can's width (-0.25) at y 0.327, 1.2 cm
+    // clear of the y divider, with its centre past x 0.115 .. 0.125 (over its compartment), so
+    // that an overshoot opens it too.
     const double clear = smoothstep(kWallTop + 0.005, kWallTop + 0.03, cp.z() - kHalfHeight);
     Eigen::Vector2d to_drop = kDropPoint - tp.head<2>();
     to_drop.y() = std::min(to_drop.y(), 0.1);
     const Eigen::Vector2d xy = tp.head<2>() + clear * to_drop;
-    const double release = smoothstep(0.325, 0.34, cp.y()) * smoothstep(0.115, 0.125, cp.x());
+    const double release = smoothstep(0.28, 0.36, cp.y()) * smoothstep(0.115, 0.125, cp.x());
     return expertMove({xy.x(), xy.y(), kCarry}, tilt, 0.35, 1 - 2 * release, 0.5);
   }
   // Let go over the compartment (or the can already in it): open and rise to the carry height.
