@@ -36,6 +36,10 @@ struct BodySpec {
   double rolling_friction = 0.0;
   double restitution = 0.0;
   std::vector<ActuatorSpec> actuators;
+  /// Whether World adds, before every sub-step, joint torques (N m or N) that exactly cancel the
+  /// weight of the body's links at its measured joint positions, as a robot arm's own controller
+  /// does, so that its servos need no position error to hold it up.
+  bool gravity_compensation = false;
   /// Per link (BodyModel index): whether it collides at all. Empty means every link collides.
   std::vector<bool> collides;
   /// Per link (BodyModel index): its role for the views. Empty means every link is Scene.

@@ -233,17 +233,45 @@ void World::build() {
   }
 }
 
+namespace {
+
+/// Adds to every joint of `mb` the torque (N m) or force (N) that cancels the weight of its links
+/// at the current joint positions: tau = sum over links of m g J_z^T, J_z the row of the link's
+/// centre of mass's vertical velocity (world frame, z up) in the joint velocities. Bullet's
+/// inverse dynamics library would compute it too, but Debian ships its headers incomplete.
+void addGravityCompensation(btMultiBody* mb, double gravity, std::vector<double>& jac, std::vector<double>& tau) {
+  const int dofs = mb->getNumDofs();
+  jac.assign(6 + dofs, 0.0);
+  tau.assign(dofs, 0.0);
+  btAlignedObjectArray<btScalar> scratch_r;
+  btAlignedObjectArray<btVector3> scratch_v;
+  btAlignedObjectArray<btMatrix3x3> scratch_m;
+  for (int i = 0; i < mb->getNumLinks(); ++i) {
+    const double mass = mb->getLinkMass(i);
+    if (!(mass > 0)) continue;
+    const btVector3 com = mb->localPosToWorld(i, btVector3(0, 0, 0));  // link frames sit at the centre of mass
+    mb->fillContactJacobianMultiDof(i, com, btVector3(0, 0, 1), jac.data(), scratch_r, scratch_v, scratch_m);
+    for (int k = 0; k < dofs; ++k) tau[k] += mass * gravity * jac[6 + k];
+  }
+  for (int i = 0; i < mb->getNumLinks(); ++i)
+    for (int d = 0; d < mb->getLink(i).m_dofCount; ++d) mb->addJointTorqueMultiDof(i, d, tau[mb->getLink(i).m_dofOffset + d]);
+}
+
+}  // namespace
+
 void World::step(int substeps) {
   Impl& w = *impl_;
   const double dt = scene_->timestep;
+  std::vector<double> jac, tau;
   for (int s = 0; s < substeps; ++s) {
     for (size_t bi = 0; bi < w.bodies.size(); ++bi) {
-      const BodyModel& model = *scene_->bodies[bi].model;
+      const BodySpec& spec = scene_->bodies[bi];
       btMultiBody* mb = w.bodies[bi].mb;
       for (int link : w.bodies[bi].dof_links) {
-        const double damping = model.links[link].damping;
+        const double damping = spec.model->links[link].damping;
         if (damping > 0) mb->addJointTorque(link - 1, -damping * mb->getJointVel(link - 1));
       }
+      if (spec.gravity_compensation) addGravityCompensation(mb, scene_->gravity, jac, tau);
     }
     w.world->stepSimulation(dt, 0, dt);
     w.time += dt;

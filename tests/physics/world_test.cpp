@@ -54,6 +54,27 @@ TEST(World, ActuatorHoldsTarget) {
   EXPECT_NEAR(world.jointPosition(1, 2), 0.5, 0.01);
 }
 
+// Gravity compensation cancels the links' weight exactly: the arm alone, its motors off, posed
+// out of the vertical, holds still for 2 s with it and falls without it.
+TEST(World, GravityCompensationHoldsAnUnactuatedArm) {
+  for (const bool compensated : {true, false}) {
+    auto scene = std::make_shared<Scene>();
+    BodySpec arm{"arm", testing::makeArm(3)};
+    arm.gravity_compensation = compensated;
+    scene->bodies.push_back(arm);
+    World world(scene);
+    const Eigen::Vector3d q(0.4, 0.9, -0.6);
+    for (int i = 0; i < 3; ++i) world.setJointPosition(0, i + 1, q[i]);
+    world.step(800);  // 2 s
+    double drift = 0;
+    for (int i = 0; i < 3; ++i) drift = std::max(drift, std::abs(world.jointPosition(0, i + 1) - q[i]));
+    if (compensated)
+      EXPECT_LT(drift, 1e-6);
+    else
+      EXPECT_GT(drift, 0.2) << "the uncompensated arm should fall";
+  }
+}
+
 // A limit's solver rows are made only near the limit (world.cpp's NearJointLimit): a free joint
 // sent at 8 rad/s towards a limit 1.5 rad away (+-2.5 rad) must still stop there.
 TEST(World, JointSentFastFromFarStopsAtItsLimit) {

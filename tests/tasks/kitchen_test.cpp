@@ -64,7 +64,7 @@ TEST(KitchenActions, ZeroActionHoldsTheArm) {
   const Eigen::VectorXd start = task->reset(4).proprio;
   Eigen::VectorXd q = start;
   for (int t = 0; t < task->maxPolicySteps(); ++t) q = task->step(Eigen::VectorXd::Zero(9)).observation.proprio;
-  EXPECT_LT((q - start).cwiseAbs().maxCoeff(), 0.05) << "the arm sagged over an episode of zero velocities";
+  EXPECT_LT((q - start).cwiseAbs().maxCoeff(), 0.005) << "the arm sagged over an episode of zero velocities (its weight is compensated)";
 }
 
 TEST(KitchenStart, PerturbsEachJointByFivePercentOfItsRangeAtMost) {

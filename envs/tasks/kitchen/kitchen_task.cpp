@@ -42,8 +42,8 @@ KitchenTask::KitchenTask(const std::string& id, const std::string& camera, const
   info_.env_step_seconds = 0.08;
   // 6: the shared kitchen at the original's layout, the original's success rule over every
   // articulation; 7: the wall cabinets moved within the arm's reach, knob friction 0.15 N m
-  // (docs/kitchen.md).
-  info_.revision = 7;
+  // (docs/kitchen.md); 8: the arm's gravity compensated, 10 solver iterations.
+  info_.revision = 8;
   info_.cameras = {camera};
   auto scene = std::make_shared<Scene>();
   scene->timestep = 0.008;
@@ -58,6 +58,10 @@ KitchenTask::KitchenTask(const std::string& id, const std::string& camera, const
     return std::make_unique<JointVelocityController>(*scene, r.body(), info_.env_step_seconds);
   });
   controller_ = static_cast<const JointVelocityController*>(&robots_.controller(0));
+  // The arm's weight cancelled as Franka's own controller does, so that 10 solver iterations
+  // (Bullet's default) hold it as well as 20 did without (docs/kitchen.md, "Speed").
+  scene->bodies[arm.body()].gravity_compensation = true;
+  scene->solver_iterations = 10;
   // Start: tcp 0.3 m above the counter in front of the stove, gripper pointing down.
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   start.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // base frame

@@ -31,7 +31,7 @@ Eigen::VectorXd ikSeed() {
 MicroOpenTask::MicroOpenTask()
     : DoorPullTask("kitchen/micro-open", "left_cap2", "microwave", "micro_door", "micro_handle", -1.25, pull(),
                    ikSeed()) {
-  info_.revision = 8;  // the hook 1 cm higher than in the kitchen's revision 7: demos cached before differ
+  info_.revision = 9;  // the kitchen's revision 8 and the hook 1 cm higher than in its revision 7
 }
 
 }  // namespace mb
