@@ -13,7 +13,7 @@ function(mb_add_tests folder)
 endfunction()
 
 mb_add_tests(physics envs_robots)
-mb_add_tests(robots envs_robots)
+mb_add_tests(robots envs_controllers)
 mb_add_tests(renderer envs_renderer)
 mb_add_tests(assets envs_physics)
 mb_add_tests(tasks envs_tasks)
