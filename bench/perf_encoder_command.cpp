@@ -4,6 +4,7 @@
 #include "bench/command.h"
 #include "bench/cli/options.h"
 #include "encoder/encoder.h"
+#include "encoder/image_io.h"
 #include "encoder/onednn_resnet.h"
 #include "encoder/perf.h"
 
@@ -216,22 +217,17 @@ struct Row {
   double ours = 0, pytorch = NAN;
 };
 
+// Writes `count` random size x size images, raw (encoder/image_io.h's readRawImages reads them; so
+// does the PyTorch baseline), into `dir` and returns the file's path.
 std::string images_file(const std::filesystem::path& dir, int size, int count) {
   const std::string path = (dir / ("images_" + std::to_string(size) + ".u8")).string();
   std::mt19937 rng(size);
   std::vector<std::uint8_t> px(static_cast<std::size_t>(count) * size * size * 3);
   for (auto& p : px) p = static_cast<std::uint8_t>(rng() >> 24);
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(px.data()), static_cast<std::streamsize>(px.size()));
+  std::ofstream out(path, std::ios::binary);
+  if (!out.write(reinterpret_cast<const char*>(px.data()), static_cast<std::streamsize>(px.size())) || !out.flush())
+    throw std::runtime_error("cannot write the input images " + path);
   return path;
-}
-
-Images read_images(const std::string& path, int size, int count) {
-  Images im;
-  im.count = count;
-  im.height = im.width = size;
-  im.pixels.resize(static_cast<std::size_t>(count) * size * size * 3);
-  std::ifstream(path, std::ios::binary).read(reinterpret_cast<char*>(im.pixels.data()), static_cast<std::streamsize>(im.pixels.size()));
-  return im;
 }
 
 // Images/s of the fastest batch among those run in `min_time` seconds after a warm-up batch (the
@@ -283,7 +279,7 @@ void runTorchScript(const PerfEncoderArgs& args, int threads) {
   for (int b : args.batches) {
     o.batch_size = b;
     auto enc = makeEncoder("torchscript=" + args.torchscript, o);
-    const Images im = read_images(images, s, b);
+    const Images im = readRawImages(images, b, s);
     double ours = 0;
     std::map<std::string, double> theirs;
     for (int round = 0; round < 2; ++round) {  // alternating, the fastest batch of each side counts
@@ -365,7 +361,7 @@ void run(const PerfEncoderArgs& args) {
         for (int b : args.batches) {
           o.batch_size = b;
           auto enc = makeEncoder("resnet" + std::to_string(d) + ":random@" + std::to_string(s), o);
-          const Images im = read_images(inputs[s], s, b);
+          const Images im = readRawImages(inputs[s], b, s);
           Row r{d, s, b, p};
           const nlohmann::json run = {{"depth", d}, {"size", s}, {"precision", p}, {"batch", b}, {"images", inputs[s]},
                                       {"min_time", args.min_time / 2}};
@@ -378,7 +374,7 @@ void run(const PerfEncoderArgs& args) {
             }
           }
           const std::string key = std::to_string(d) + "/" + std::to_string(s) + "/" + p;
-          if (!outputs.count(key)) outputs[key] = enc->encode(read_images(inputs[s], s, std::min(max_batch, 4)).view());
+          if (!outputs.count(key)) outputs[key] = enc->encode(readRawImages(inputs[s], std::min(max_batch, 4), s).view());
           std::fprintf(stderr, "resnet%d %d px %s batch %d: ours %.1f img/s (%s), PyTorch %.1f img/s (%s)\n", d, s, p.c_str(), b,
                        r.ours, enc->backendName().c_str(), r.pytorch, variant.c_str());
           rows.push_back(r);

@@ -1,6 +1,7 @@
 #include "encoder/image_io.h"
 
 #include "common/image_file.h"
+#include "common/input_file.h"
 
 #include <H5Cpp.h>
 
@@ -10,6 +11,7 @@
 #include <cctype>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 namespace mb {
@@ -29,6 +31,25 @@ std::vector<std::string> listImageFiles(const std::string& dir) {
   if (files.empty()) throw std::runtime_error("image folder " + dir + ": no .png, .jpg or .jpeg files");
   std::sort(files.begin(), files.end());
   return files;
+}
+
+Images readRawImages(const std::string& path, int count, int size) {
+  const std::string name = "raw images " + path + ": ";
+  if (count < 0 || size <= 0) throw std::invalid_argument(name + "bad count or size");
+  const std::uintmax_t image = static_cast<std::uintmax_t>(size) * size * 3;
+  const std::uintmax_t bytes = requireRegularFile(path, "raw images");
+  if (bytes % image != 0 || bytes / image < static_cast<std::uintmax_t>(count))
+    throw std::runtime_error(name + std::to_string(bytes) + " bytes, not a whole number of at least " +
+                             std::to_string(count) + " images of " + std::to_string(size) + " x " +
+                             std::to_string(size) + " x 3 bytes");
+  Images im;
+  im.count = count;
+  im.height = im.width = size;
+  im.pixels.resize(static_cast<std::size_t>(count * image));
+  std::ifstream in(path, std::ios::binary);
+  if (!in || !in.read(reinterpret_cast<char*>(im.pixels.data()), static_cast<std::streamsize>(im.pixels.size())))
+    throw std::runtime_error(name + "cannot read " + std::to_string(im.pixels.size()) + " bytes");
+  return im;
 }
 
 static cv::Mat resize_mat(const cv::Mat& src, int size) {

@@ -22,6 +22,11 @@ Images loadImageFiles(const std::vector<std::string>& files, int size = 0);
 /// a copy even when the size already matches.
 Images resizeImages(const ImagesView& images, int size);
 
+/// Reads the first `count` size x size RGB images stored raw (uint8, N x H x W x 3 as Images holds
+/// them, no header) in `path`, a regular file of a whole number of at least `count` such images;
+/// throws std::runtime_error naming the file when it is missing, a folder or of another size.
+Images readRawImages(const std::string& path, int count, int size);
+
 /// One camera's frames of one demonstration of a demonstration file.
 struct DemoImages {
   std::string demo;  // e.g. "demo_3"

@@ -2,6 +2,7 @@
 
 #include "policy/bc_policy.h"
 
+#include "common/input_file.h"
 #include "common/temp_file.h"
 
 #include "encoder/cpu_threads.h"
@@ -417,7 +418,7 @@ void BcPolicy::save(const std::string& path) const {
 }
 
 std::unique_ptr<BcPolicy> BcPolicy::load(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("policy: no such file " + path);
+  requireRegularFile(path, "policy");  // "policy PATH: no such file", "... is a folder, not a file"
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(path);

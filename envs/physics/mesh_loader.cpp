@@ -1,5 +1,7 @@
 #include "envs/physics/mesh_loader.h"
 
+#include "common/input_file.h"
+
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -38,8 +40,7 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
 }  // namespace
 
 void loadMesh(const std::string& path, const Eigen::Vector3d& scale, Geometry& g) {
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error(path + ": mesh file not found");
+  requireRegularFile(path, "mesh");  // a folder or device is an error naming it, not assimp's
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals);

@@ -2,6 +2,8 @@
 
 #include "envs/physics/mesh_loader.h"
 
+#include "common/input_file.h"
+
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -76,7 +78,7 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& geom, const urdf::Pose& origi
 }  // namespace
 
 BodyModel loadUrdf(const std::string& path, bool fixed_base) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": URDF file not found");
+  requireRegularFile(path, "URDF");  // a folder or device is an error naming it, not urdfdom's
   urdf::ModelInterfaceSharedPtr urdf;
   std::string messages;
   {

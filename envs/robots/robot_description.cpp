@@ -1,9 +1,10 @@
 #include "envs/robots/robot_description.h"
 
+#include "common/input_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 namespace mb {
@@ -36,7 +37,7 @@ T scalar(const std::string& path, const YAML::Node& parent, const std::string& k
 }  // namespace
 
 RobotDescription loadRobotDescription(const std::string& path) {
-  if (!std::ifstream(path)) fail(path, "cannot open the robot description");
+  requireRegularFile(path, "robot description");  // "robot description PATH: is a folder, not a file"
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

@@ -574,6 +574,28 @@ TEST_F(BrokenUrdf, MissingMeshNamesTheFileAndTheMesh) {
   EXPECT_NE(msg.find("no_such_shell.obj"), std::string::npos) << msg;
 }
 
+// A folder where the URDF or a mesh is expected is an error naming it, not "not found" or a parser's.
+TEST_F(BrokenUrdf, FoldersWhereFilesAreExpectedAreNamed) {
+  const std::string folder = (dir_ / "folder.urdf").string();
+  std::filesystem::create_directories(folder);
+  std::string msg = loadError(folder);
+  EXPECT_NE(msg.find("URDF " + folder + ": is a folder, not a file"), std::string::npos) << msg;
+  std::filesystem::create_directories(dir_ / "meshes" / "shell.obj");
+  const std::string path = write("folder_mesh.urdf", R"(<?xml version="1.0"?>
+<robot name="x">
+  <link name="a">
+    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <visual><geometry><mesh filename="meshes/shell.obj"/></geometry></visual>
+  </link>
+</robot>
+)");
+  msg = loadError(path);
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  EXPECT_NE(msg.find("mesh " + (dir_ / "meshes" / "shell.obj").string() + ": is a folder, not a file"), std::string::npos)
+      << msg;
+}
+
 TEST_F(BrokenUrdf, MissingFileNamesTheFile) {
   const std::string path = (dir_ / "absent.urdf").string();
   const std::string msg = loadError(path);

@@ -56,7 +56,7 @@ TEST_F(BrokenAssets, MissingMeshNamesTheMesh) {
   EXPECT_EQ(run.status, 1) << run.output;
   EXPECT_NE(run.output.find(fs::path(mesh).filename().string()), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("sawyer.urdf"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("not found"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("no such file"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(dir_ / "d.hdf5"));
 }
 

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -211,6 +212,37 @@ TEST(Npy, ShapeBeyondTheFileAndFoldersAreErrorsNamingTheFile) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("npy file " + dir.string() + ": is a folder"), std::string::npos) << e.what();
   }
+  fs::remove_all(dir);
+}
+
+// `bench perf encoder`'s raw input: the first images of a file of whole images; a folder, a short
+// file or a partial image is an error naming the file (the read was unchecked and left zeros).
+TEST(ImageIo, RawImagesAreReadWholeAndFoldersAreErrorsNamingTheFile) {
+  const fs::path dir = fs::temp_directory_path() / ("mb_raw_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "images_4.u8").string();
+  std::string bytes(3 * 4 * 4 * 3, '\0');
+  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i % 251);
+  std::ofstream(path, std::ios::binary) << bytes;
+  const Images two = readRawImages(path, 2, 4);
+  EXPECT_EQ(two.count, 2);
+  EXPECT_EQ(two.height, 4);
+  ASSERT_EQ(two.pixels.size(), 2u * 4 * 4 * 3);
+  EXPECT_TRUE(std::equal(two.pixels.begin(), two.pixels.end(), bytes.begin(),
+                         [](std::uint8_t a, char b) { return a == static_cast<std::uint8_t>(b); }));
+  const auto error = [](const std::string& p, int count, int size) {
+    try {
+      readRawImages(p, count, size);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error(path, 4, 4).find("raw images " + path + ": 144 bytes, not a whole number of at least 4 images"),
+            std::string::npos) << error(path, 4, 4);
+  EXPECT_NE(error(path, 1, 5).find("raw images " + path + ": 144 bytes"), std::string::npos) << error(path, 1, 5);
+  EXPECT_NE(error(dir.string(), 1, 4).find("raw images " + dir.string() + ": is a folder, not a file"), std::string::npos)
+      << error(dir.string(), 1, 4);
   fs::remove_all(dir);
 }
 

@@ -189,6 +189,15 @@ TEST(BcPolicy, SaveLoadRoundTripAndDamagedFile) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
   EXPECT_THROW(BcPolicy::load((dir / "missing.pt").string()), std::runtime_error);
+  // A folder where the policy file is expected is an error naming it (was "no such file").
+  const std::string folder = (dir / "folder.pt").string();
+  fs::create_directories(folder);
+  try {
+    BcPolicy::load(folder);
+    FAIL() << "a folder loaded as a policy";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("policy " + folder + ": is a folder, not a file"), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
 }
 

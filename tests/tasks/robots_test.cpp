@@ -195,7 +195,11 @@ TEST(RobotDescription, ErrorsNameTheFileAndTheProblem) {
       EXPECT_NE(msg.find(what), std::string::npos) << msg;
     }
   };
-  expectError("/nonexistent/robot.yaml", "cannot open");
+  expectError("/nonexistent/robot.yaml", "no such file");
+  const std::string folder = writeDescription("folder.yaml", "");
+  std::filesystem::remove(folder);
+  std::filesystem::create_directories(folder);
+  expectError(folder, "is a folder, not a file");
   expectError(writeDescription("bad.yaml", "urdf: [unclosed\n"), "malformed YAML");
   expectError(writeDescription("nohand.yaml", "urdf: x.urdf\ngrasp_frame: tcp\n"), "'hand'");
   expectError(writeDescription("nolink.yaml", "urdf: x.urdf\ngrasp_frame: tcp\nhand:\n  root: g\n  fingers:\n"
