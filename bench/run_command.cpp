@@ -18,7 +18,7 @@ namespace {
 struct RunArgs {
   std::string tasks, encoders, demos, view, config, out, cache;
   int seeds = 0;
-  bool mark = false, temp = false;
+  bool mark = false, temporal = false;
   std::vector<std::string> sets;
   int cell = -1;
   LaunchOptions launch;
@@ -47,7 +47,7 @@ void run(const RunArgs& a, CLI::App& cmd) {
   if (given("--seeds")) overrides.emplace_back("seeds", std::to_string(a.seeds));
   if (given("--view")) overrides.emplace_back("view", a.view);
   if (given("--mark")) overrides.emplace_back("mark", "true");
-  if (given("--temp")) overrides.emplace_back("temp", "true");
+  if (given("--temporal")) overrides.emplace_back("temporal", "true");
   if (given("--cache")) overrides.emplace_back("cache", a.cache);
   for (const auto& s : a.sets) {
     const auto eq = s.find('=');
@@ -87,7 +87,9 @@ CommandRegistration reg([](CLI::App& app) {
   cmd->add_option("--seeds", a->seeds, "independent runs per (encoder, task, demos) (config key seeds)");
   cmd->add_option("--view", a->view, "full or no-robot, in demos and evaluation (config key view)");
   cmd->add_flag("--mark", a->mark, "red end-effector marker in demos and evaluation (config key mark)");
-  cmd->add_flag("--temp", a->temp, "+Temp: the last 3 frame embeddings concatenated (config key temp)");
+  cmd->add_flag("--temporal,--temp", a->temporal,
+                "+Temp, temporal frame stacking: the last 3 frame embeddings concatenated (config key temporal; "
+                "--temp is its former name)");
   cmd->add_option("--config", a->config, "YAML config: a file, or a name under bench/configs (paper, quick, ci, ...)");
   cmd->add_option("--cache", a->cache, "demo and feature cache folder (default: RUN_DIR/../cache)");
   cmd->add_option("--set", a->sets, "KEY=VALUE override of any config key, e.g. train_steps.kitchen=2000 (repeatable)");

@@ -13,7 +13,7 @@ policy::ObservationSpec observationSpec(const RunConfig& c, bool state) {
     spec.object_state = true;
     spec.proprio = true;
   } else {
-    spec.frames = c.temp ? 3 : 1;
+    spec.frames = c.temporal ? 3 : 1;
     spec.proprio = c.proprio;
   }
   return spec;

@@ -12,7 +12,7 @@ RunRecord makeRecord(const RunConfig& c, const PlannedTask& task, const Cell& ce
   record.suite = task.info.suite;
   record.view = c.view;
   record.marker = c.mark;
-  record.temp = c.temp;
+  record.temporal = c.temporal;
   record.ablation = c.ablationLabel();
   record.demos = run.demos;
   record.seed = run.seed;

@@ -96,7 +96,9 @@ const std::map<std::string, Setter>& setters() {
                   parseView(c.view);
                 }}},
       {"mark", {"true or false", [](RunConfig& c, const YAML::Node& n) { c.mark = asBool(n); }}},
-      {"temp", {"true or false", [](RunConfig& c, const YAML::Node& n) { c.temp = asBool(n); }}},
+      {"temporal", {"true or false", [](RunConfig& c, const YAML::Node& n) { c.temporal = asBool(n); }}},
+      // The key's former name, which config.yaml and records keep (docs/run.md).
+      {"temp", {"true or false", [](RunConfig& c, const YAML::Node& n) { c.temporal = asBool(n); }}},
       {"ablation", {"a label of letters, digits, - or _", [](RunConfig& c, const YAML::Node& n) {
                       c.ablation = n.IsNull() ? "" : asString(n);
                       for (char ch : c.ablation)
@@ -208,7 +210,7 @@ void apply(RunConfig& c, const std::string& source, const std::string& key, cons
 
 const std::vector<std::string>& runConfigKeys() {
   static const std::vector<std::string> keys = {
-      "tasks", "encoders", "demos", "seeds", "cache", "view", "mark", "temp", "ablation", "image_size",
+      "tasks", "encoders", "demos", "seeds", "cache", "view", "mark", "temporal", "temp", "ablation", "image_size",
       "encoder_input_size", "precision", "encoder_batch", "head", "proprio", "train_steps", "max_demos", "lr",
       "batch", "eval_episodes", "eval_every", "eval_envs", "demo_seed", "demo_noise", "eval_seed", "threads", "encoder_threads", "sim_threads", "save_policies"};
   return keys;
@@ -216,7 +218,7 @@ const std::vector<std::string>& runConfigKeys() {
 
 std::string RunConfig::ablationLabel() const {
   if (!ablation.empty()) return ablation;
-  if (temp) return "temp";
+  if (temporal) return "temp";
   if (mark) return "mark";
   return "full";
 }
@@ -244,7 +246,8 @@ void emitBody(YAML::Emitter& e, const RunConfig& c, bool axes) {
   }
   e << YAML::Key << "view" << YAML::Value << c.view;
   e << YAML::Key << "mark" << YAML::Value << c.mark;
-  e << YAML::Key << "temp" << YAML::Value << c.temp;
+  // Written as "temp", its former name: the settings hash, and so every record's, is computed from this text.
+  e << YAML::Key << "temp" << YAML::Value << c.temporal;
   e << YAML::Key << "ablation" << YAML::Value << c.ablationLabel();
   e << YAML::Key << "image_size" << YAML::Value << c.image_size;
   e << YAML::Key << "encoder_input_size" << YAML::Value << c.encoder_input_size;
@@ -322,7 +325,9 @@ RunConfig loadRunConfig(const std::string& path, const std::vector<std::pair<std
       std::set<std::string> seen;
       for (const auto& kv : root) {
         const std::string key = keyOf(kv.first, "");
-        if (!seen.insert(key).second) throw std::invalid_argument("config " + path + ": key '" + key + "' appears twice");
+        if (!seen.insert(key == "temp" ? "temporal" : key).second)
+          throw std::invalid_argument("config " + path + ": key '" + key + "' appears twice" +
+                                      (key == "temp" || key == "temporal" ? " (temp is temporal's former name)" : ""));
         if (kv.second.IsMap()) {
           std::set<std::string> inner;
           for (const auto& sub : kv.second)

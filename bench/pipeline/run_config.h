@@ -21,7 +21,7 @@ struct RunConfig {
   // How each run goes (hashed into every record; changing them invalidates a run folder).
   std::string view = "full";                          ///< "full" or "no-robot", demos and evaluation
   bool mark = false;                                  ///< red end-effector marker in demos and evaluation
-  bool temp = false;                                  ///< +Temp: last 3 frame embeddings concatenated
+  bool temporal = false;                              ///< +Temp, temporal frame stacking: last 3 frame embeddings concatenated
   std::string ablation;                               ///< label in records and tables ("" = derived: temp, mark or full)
   int image_size = 224;                               ///< rendered image side (px), demos and evaluation
   int encoder_input_size = 0;                         ///< network input side (0 = the encoder's default)
@@ -48,7 +48,7 @@ struct RunConfig {
   int sim_threads = 2;                                ///< threads generating demonstrations and stepping evaluation envs
   bool save_policies = false;                         ///< keep each trained policy under <out>/policies
 
-  /// The ablation label of records: `ablation` if set, else "temp" / "mark" / "full".
+  /// The ablation label of records: `ablation` if set, else "temp" (temporal) / "mark" / "full".
   std::string ablationLabel() const;
   /// Training steps for a task of `suite`; throws std::invalid_argument naming train_steps.<suite>.
   int64_t trainSteps(const std::string& suite) const;

@@ -22,7 +22,7 @@ namespace mb::bench {
 
 bool RunRecord::operator==(const RunRecord& o) const {
   return schema_version == o.schema_version && encoder == o.encoder && task == o.task && suite == o.suite &&
-         view == o.view && ablation == o.ablation && marker == o.marker && temp == o.temp && demos == o.demos &&
+         view == o.view && ablation == o.ablation && marker == o.marker && temporal == o.temporal && demos == o.demos &&
          seed == o.seed && episodes == o.episodes && successes == o.successes && success_rate == o.success_rate &&
          eval_seeds == o.eval_seeds && eval_policy_steps == o.eval_policy_steps && selection == o.selection &&
          successes_over_training == o.successes_over_training && selected_step == o.selected_step &&
@@ -39,7 +39,7 @@ std::string recordJson(const RunRecord& r) {
                             {"suite", r.suite},
                             {"view", r.view},
                             {"marker", r.marker},
-                            {"temp", r.temp},
+                            {"temp", r.temporal},  // the field's name since schema 1
                             {"ablation", r.ablation},
                             {"demos", r.demos},
                             {"seed", r.seed},
@@ -94,7 +94,7 @@ RunRecord parseRecord(const std::string& text, const std::string& path) {
     r.success_rate = field("success_rate").get<double>();
     if (r.schema_version >= 1) {
       r.marker = field("marker").get<bool>();
-      r.temp = field("temp").get<bool>();
+      r.temporal = field("temp").get<bool>();
       r.eval_seeds = field("eval_seeds").get<std::array<uint64_t, 2>>();
       r.eval_policy_steps = field("eval_policy_steps").get<int64_t>();
       r.selection = field("selection").get<std::string>();

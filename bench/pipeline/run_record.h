@@ -19,8 +19,8 @@ inline constexpr int kRecordSchemaVersion = 1;
 struct RunRecord {
   int schema_version = kRecordSchemaVersion;
   std::string encoder, task, suite, view, ablation;
-  bool marker = false;  ///< evaluated (and demonstrated) with the end-effector marker
-  bool temp = false;    ///< three stacked frames as the policy's input (+Temp)
+  bool marker = false;    ///< evaluated (and demonstrated) with the end-effector marker
+  bool temporal = false;  ///< +Temp, temporal frame stacking: 3 frames' embeddings as the input (JSON field "temp")
   int demos = 0, seed = 0;
   int episodes = 0, successes = 0;  ///< evaluation episodes and how many succeeded
   double success_rate = 0;          ///< successes / episodes of the selected evaluation

@@ -62,6 +62,16 @@ TEST(BenchCli, UnknownTaskId) {
   fs::remove_all(dir);
 }
 
+// +Temp's flag is --temporal; --temp, its former name, still parses (the run then fails on the task id).
+TEST(BenchCli, TemporalFlagAndItsFormerName) {
+  fs::path dir = tempDir("temporal");
+  for (const char* flag : {"--temporal", "--temp"})
+    EXPECT_FAILS_WITH(bench(std::string("run ") + flag + " --tasks nosuch/task --encoder state --out '" +
+                            (dir / "run").string() + "'"),
+                      "unknown task id 'nosuch/task'");
+  fs::remove_all(dir);
+}
+
 TEST(BenchCli, BadViewName) {
   fs::path dir = tempDir("view");
   EXPECT_FAILS_WITH(bench(std::string("render --task ") + kTask + " --view sideways --out '" + dir.string() + "'"), "sideways");

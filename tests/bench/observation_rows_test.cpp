@@ -121,7 +121,7 @@ void expectSameRows(const RunConfig& config, bool state) {
 
 TEST(ObservationRows, TrainingAndEvaluationRowsOfAStepAreIdentical) {
   RunConfig visual;
-  visual.temp = true;
+  visual.temporal = true;
   visual.proprio = true;
   expectSameRows(visual, false);
   RunConfig single;

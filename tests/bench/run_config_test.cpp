@@ -48,6 +48,20 @@ TEST(RunConfig, FileThenCommandLine) {
   EXPECT_EQ(c.trainSteps("metaworld"), 11);
   EXPECT_EQ(c.encoders, (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(c.ablationLabel(), "temp");
+  // temp is temporal's former name (config.yaml and records keep it): the same settings either way,
+  // and both keys in one file are refused.
+  EXPECT_TRUE(c.temporal);
+  EXPECT_EQ(loadRunConfig(writeYaml("new", "temporal: true\n"), {}).settingsHash(),
+            loadRunConfig(writeYaml("old", "temp: true\n"), {}).settingsHash());
+  EXPECT_EQ(loadRunConfig("", {{"temporal", "true"}}).settingsHash(), loadRunConfig("", {{"temp", "true"}}).settingsHash());
+  EXPECT_NE(loadRunConfig("", {{"temporal", "true"}}).settingsHash(), loadRunConfig("", {}).settingsHash());
+  try {
+    loadRunConfig(writeYaml("both", "temporal: true\ntemp: false\n"), {});
+    ADD_FAILURE() << "temp and temporal both read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'temp' appears twice (temp is temporal's former name)"), std::string::npos)
+        << e.what();
+  }
   // The resolved YAML reads back to the same settings.
   const std::string back = writeYaml("back", c.toYaml());
   EXPECT_EQ(loadRunConfig(back, {}).settingsHash(), c.settingsHash());
@@ -110,7 +124,7 @@ TEST(RunConfig, KeysThatAreNoNamesAndFoldersNameTheFile) {
 }
 
 TEST(RunConfig, ShippedConfigsLoad) {
-  for (const char* name : {"paper", "quick", "ci", "temp", "mark", "no-robot", "act", "r3m"}) {
+  for (const char* name : {"paper", "quick", "ci", "temporal", "mark", "no-robot", "act", "r3m"}) {
     EXPECT_NO_THROW(loadRunConfig(resolveConfigPath(std::string(MB_SOURCE_DIR) + "/bench/configs/" + name + ".yaml"), {}))
         << name;
   }

@@ -25,7 +25,7 @@ RunRecord fullRecord() {
   r.view = "no-robot";
   r.ablation = "temp_mark";
   r.marker = true;
-  r.temp = true;
+  r.temporal = true;
   r.demos = 25;
   r.seed = 3;
   r.episodes = 50;
