@@ -1,6 +1,7 @@
 #include "bench/report/report_plots.h"
 
 #include "bench/report/report_text.h"
+#include "common/temp_file.h"
 
 #include <cstdio>
 #include <functional>
@@ -25,30 +26,35 @@ std::string gnuplotTerminals() {
 }
 
 // Writes out/STEM.png and out/STEM.svg from a figure `body` (drawn twice, once per terminal) through
-// data/STEM.gp.
+// data/STEM.gp. gnuplot draws into temporary files of this call (common/temp_file.h), renamed over
+// the plots when it succeeds; their names reach the script as the variables png_output and
+// svg_output, so the script stays the same run to run and, run by hand, writes the plots themselves.
 void plot(const fs::path& out, const fs::path& data, const std::string& stem, bool cairo, size_t width, size_t height,
           const std::function<void(std::ostringstream&)>& body) {
+  const std::string png = (out / (stem + ".png")).string(), svg = (out / (stem + ".svg")).string();
   std::ostringstream gp;
-  gp << "set terminal " << (cairo ? "pngcairo" : "png") << " size " << width << "," << height << "\n"
-     << "set output " << gnuplotQuoted((out / (stem + ".png")).string() + ".tmp") << "\n";
+  gp << "if (!exists('png_output')) png_output = " << gnuplotQuoted(png) << "\n"
+     << "if (!exists('svg_output')) svg_output = " << gnuplotQuoted(svg) << "\n"
+     << "set terminal " << (cairo ? "pngcairo" : "png") << " size " << width << "," << height << "\n"
+     << "set output png_output\n";
   body(gp);
-  gp << "set terminal svg size " << width << "," << height << " dynamic\nset output "
-     << gnuplotQuoted((out / (stem + ".svg")).string() + ".tmp") << "\n";
+  gp << "set terminal svg size " << width << "," << height << " dynamic\nset output svg_output\n";
   body(gp);
   gp << "unset output\n";
   const fs::path script = data / (stem + ".gp");
   write(script, gp.str());
-  const std::string cmd = "gnuplot " + shellQuoted(script.string()) + " 2>&1";
+  TempFile png_temp(png), svg_temp(svg);
+  const std::string outputs =
+      "png_output = " + gnuplotQuoted(png_temp.path()) + "; svg_output = " + gnuplotQuoted(svg_temp.path());
+  const std::string cmd = "gnuplot -e " + shellQuoted(outputs) + " " + shellQuoted(script.string()) + " 2>&1";
   std::string log;
   std::FILE* p = popen(cmd.c_str(), "r");
   if (!p) throw std::runtime_error("cannot run gnuplot");
   char buf[512];
   while (std::fgets(buf, sizeof buf, p)) log += buf;
   if (pclose(p) != 0) throw std::runtime_error("gnuplot failed on " + script.string() + ":\n" + log);
-  for (const char* ext : {".png", ".svg"}) {
-    const fs::path f = out / (stem + ext);
-    fs::rename(f.string() + ".tmp", f);
-  }
+  png_temp.commit();
+  svg_temp.commit();
 }
 
 // Writes a method's data file for one panel; false when it has no data there.

@@ -225,6 +225,38 @@ TEST_F(Report, HostileNamesAreQuotedEverywhere) {
   EXPECT_TRUE(has(index, "&lt;script&gt;"));
 }
 
+// gnuplot draws into temporary files of the report's own (common/temp_file.h), never into a fixed
+// PATH.tmp: a link planted at the old name is not written through, and the script is the same each time.
+TEST_F(Report, PlotsAreDrawnIntoTemporaryFilesOfTheirOwn) {
+  if (std::system("gnuplot -e 'set terminal' > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const fs::path run = dir_ / "r";
+  for (const std::string task : {"metaworld/a", "kitchen/c"}) {
+    runs(run, "motion=m.pt", task, 5, {5, 6});
+    runs(run, "state", task, 5, {10, 9});
+  }
+  const fs::path out = dir_ / "out", victim = dir_ / "victim";
+  std::ofstream(victim) << "not a plot";
+  fs::create_directories(out);
+  fs::create_symlink(victim, out / "performance_profile_full.png.tmp");
+  fs::create_symlink(victim, out / "performance_profile_full.svg.tmp");
+  const std::string cmd = "report '" + run.string() + "' --bootstrap 200 --out '" + out.string() + "'";
+  const mb::testing::ProcessRun r = mb::testing::runBench(cmd);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(read(victim), "not a plot") << "gnuplot wrote through a planted link";
+  for (const char* plot : {"performance_profile_full.png", "performance_profile_full.svg", "success_vs_demos_full.png"}) {
+    EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out / plot))) << plot;
+    EXPECT_GT(fs::file_size(out / plot), 1000u) << plot;
+  }
+  const std::string script = read(out / "plot_data" / "performance_profile_full.gp");
+  const mb::testing::ProcessRun again = mb::testing::runBench(cmd);
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(read(out / "plot_data" / "performance_profile_full.gp"), script);
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name.find(".tmp.") == std::string::npos) << "a temporary file stayed: " << e.path();
+  }
+}
+
 TEST_F(Report, VerdictCannotSeparateAndSaysWhatIsMissing) {
   // motion and vip overlap: 5/6 against 6/5 successes of 10 on every task.
   const fs::path close = dir_ / "close";
