@@ -3,13 +3,17 @@
 // other process or thread uses (PATH.tmp.<pid>.<n>), writes it, and renames it over PATH when
 // complete. Two processes writing the same output never share, truncate or delete each other's
 // temporary file, and a planted file or symbolic link of that name is never followed or written
-// through (the exclusive create fails instead). Header-only, for every module.
+// through (the exclusive create fails instead). A killed process leaves its temporary file; a
+// writer that owns a folder or an output name (under a lock) removes those left there
+// (removeTemporaries). Header-only, for every module.
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +21,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace mb {
 
@@ -25,6 +30,83 @@ namespace mb {
 inline std::string uniqueTempPath(const std::string& path, const std::string& suffix = "") {
   static std::atomic<unsigned long> counter{0};
   return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++) + suffix;
+}
+
+/// True when `tail` is the part uniqueTempPath or mkstemp add to an output's name: ".tmp.<pid>.<n>",
+/// optionally followed by one suffix ".EXT", or ".tmp" and six letters or digits (mkstemp's
+/// "PATH.tmpXXXXXX", bench/pipeline/run_record.cpp's writeFileAtomic).
+inline bool isTemporaryTail(const std::string& tail) {
+  if (tail.compare(0, 4, ".tmp") != 0) return false;
+  const auto all = [&](std::size_t from, std::size_t to, bool letters) {
+    if (from >= to) return false;
+    for (std::size_t i = from; i < to; ++i) {
+      const int c = static_cast<unsigned char>(tail[i]);
+      if (!(letters ? std::isalnum(c) : std::isdigit(c))) return false;
+    }
+    return true;
+  };
+  if (tail.size() == 10 && all(4, 10, true)) return true;
+  if (tail.size() < 5 || tail[4] != '.') return false;
+  const std::size_t dot = tail.find('.', 5);
+  if (dot == std::string::npos || !all(5, dot, false)) return false;
+  const std::size_t end = std::min(tail.find('.', dot + 1), tail.size());
+  if (!all(dot + 1, end, false)) return false;
+  return end == tail.size() || (end + 1 < tail.size() && tail.find('.', end + 1) == std::string::npos);
+}
+
+/// True when the file name `name` (no folder) is a temporary name of some output: a non-empty
+/// output name followed by an isTemporaryTail.
+inline bool isTemporaryName(const std::string& name) {
+  for (std::size_t at = name.find(".tmp", 1); at != std::string::npos; at = name.find(".tmp", at + 1))
+    if (isTemporaryTail(name.substr(at))) return true;
+  return false;
+}
+
+/// Removes the temporary files (isTemporaryName; also links and folders of such names, not
+/// followed) that a killed writer left in `dir`, in its subfolders too when `recursive`, and
+/// returns how many it removed. Only for a caller that knows no other process writes there now
+/// (it holds the folder's exclusive lock); a missing `dir` removes nothing.
+inline int removeTemporaries(const std::string& dir, bool recursive) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(dir, ec))) return 0;
+  std::vector<fs::path> found;
+  const auto consider = [&](const fs::directory_entry& e) {
+    if (isTemporaryName(e.path().filename().string())) found.push_back(e.path());
+  };
+  if (recursive) {
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
+      consider(*it);
+      if (isTemporaryName(it->path().filename().string())) it.disable_recursion_pending();
+    }
+  } else {
+    for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) consider(*it);
+  }
+  int removed = 0;
+  for (const fs::path& p : found) removed += fs::remove_all(p, ec) > 0 && !ec ? 1 : 0;
+  return removed;
+}
+
+/// Removes the temporary files of the output `path` (its name followed by an isTemporaryTail)
+/// that killed writers of it left beside it, and returns how many. Only for a caller that is the
+/// output's one writer now (it holds the output's lock).
+inline int removeTemporariesOf(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const std::string name = p.filename().string();
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  std::vector<fs::path> found;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string other = it->path().filename().string();
+    if (other.size() > name.size() && other.compare(0, name.size(), name) == 0 &&
+        isTemporaryTail(other.substr(name.size())))
+      found.push_back(it->path());
+  }
+  int removed = 0;
+  for (const fs::path& f : found) removed += fs::remove_all(f, ec) > 0 && !ec ? 1 : 0;
+  return removed;
 }
 
 /// Creates the file `path`, which must not exist (O_CREAT | O_EXCL: an existing file or symbolic

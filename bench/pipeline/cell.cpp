@@ -6,6 +6,7 @@
 #include "bench/pipeline/make_record.h"
 #include "bench/pipeline/run_record.h"
 #include "bench/pipeline/train.h"
+#include "common/temp_file.h"
 
 #include <chrono>
 #include <cstdio>
@@ -87,8 +88,12 @@ void runCell(const RunConfig& c, const std::string& out_dir, TaskStage& stage, c
   for (size_t h = 0; h < heads.size(); ++h) {
     const PlannedRun& run = cell.runs[h];
     if (c.eval_every == 0) evaluate(h, stats[h].steps);
-    if (c.save_policies)
-      heads[h]->save(policyPath(out_dir, cell.encoder, task.id, c.view, c.ablationLabel(), run.demos, run.seed));
+    // This process is the run's one writer (the run folder's or the cell's lock): temporary files
+    // of its policy and record are a killed writer's.
+    const std::string policy = policyPath(out_dir, cell.encoder, task.id, c.view, c.ablationLabel(), run.demos, run.seed);
+    removeTemporariesOf(policy);
+    removeTemporariesOf(run.record_path);
+    if (c.save_policies) heads[h]->save(policy);
     const RunRecord record = makeRecord(c, task, cell, run, evals.of_run[h], stats[h], stage.demos);
     writeFileAtomic(run.record_path, recordJson(record));
     if (on_run_done) on_run_done();

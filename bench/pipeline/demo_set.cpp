@@ -3,6 +3,7 @@
 #include "bench/cli/options.h"
 #include "bench/demos/episode.h"
 #include "bench/pipeline/file_lock.h"
+#include "common/temp_file.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -85,6 +86,7 @@ std::string ensureDemos(const RunConfig& c, const std::string& cache, const Task
   const fs::path locks = fs::path(cache) / "locks";
   fs::create_directories(locks);
   const FileLock lock((locks / (name + ".lock")).string(), true, "demonstrations " + path);
+  removeTemporariesOf(path);  // the file's one writer now: its temporary files are a killed writer's
   if (fs::exists(path))
     checkCachedDemos(path, c, info, count);
   else

@@ -6,6 +6,7 @@
 #include "bench/pipeline/demo_set.h"
 #include "bench/pipeline/file_lock.h"
 #include "bench/pipeline/manifest.h"
+#include "common/temp_file.h"
 #include "encoder/feature_cache.h"
 #include "envs/tasks/registry.h"
 
@@ -98,6 +99,10 @@ SweepSummary runSweep(const RunConfig& c, const std::string& out_dir) {
   // One sweep per run folder: a second one would overwrite the first one's records and temporaries.
   const FileLock lock((fs::path(out_dir) / ".lock").string(), false,
                       "another bench run is writing " + out_dir + "; wait for it to finish or use another --out");
+  // With the folder's exclusive lock no other bench process writes into it: every temporary file
+  // there was left by a killed one (docs/reliability.md). A cache inside the folder is left alone.
+  removeTemporaries(out_dir, false);
+  for (const char* sub : {"records", "policies"}) removeTemporaries((fs::path(out_dir) / sub).string(), true);
   // Stage 1: plan the cells and find the runs already done.
   return runPlan(c, out_dir, planSweep(c, out_dir));
 }

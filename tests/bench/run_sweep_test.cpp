@@ -103,8 +103,19 @@ TEST_F(Sweep, ResumeAfterKillRedoesNothingAndMatchesAnUninterruptedRun) {
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
         << "a record is either complete or absent: " << e.path();
 
+  // So are those of the cached demonstration file the run reads, which it holds the lock of.
+  fs::path demo;
+  for (const auto& e : fs::directory_iterator(dir_ / "cache" / "demos"))
+    if (e.path().extension() == ".hdf5" && e.path().string().find("_n3_") != std::string::npos) demo = e.path();
+  ASSERT_FALSE(demo.empty());
+  const fs::path demo_left = demo.string() + ".tmp.4194304.0";
+  const std::vector<fs::path> demo_kept = {demo.string() + ".tmp", dir_ / "cache" / "demos" / "other.hdf5.tmp.4194304.0"};
+  std::ofstream(demo_left) << "left by a killed writer";
+  for (const fs::path& p : demo_kept) std::ofstream(p) << "not a temporary file of this demonstration file";
   const Result again = bench(args("run"));
   ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_FALSE(fs::exists(demo_left));
+  for (const fs::path& p : demo_kept) EXPECT_TRUE(fs::exists(p)) << p;
   EXPECT_NE(again.output.find(std::to_string(4 - before.size()) + " done now, " + std::to_string(before.size()) +
                               " already done"),
             std::string::npos)
@@ -119,9 +130,23 @@ TEST_F(Sweep, ResumeAfterKillRedoesNothingAndMatchesAnUninterruptedRun) {
   const Result clean = bench(args("clean"));
   ASSERT_EQ(clean.status, 0) << clean.output;
   EXPECT_EQ(readAll(dir_ / "clean"), after);
+  // Temporary files that killed writers left (a policy's, a record's, config.yaml's) are removed by
+  // the next run that owns them; other files stay.
+  const fs::path record = run / after.begin()->first;
+  const std::vector<fs::path> left = {run / "policies" / "metaworld" / "x.pt.tmp.4194304.0",
+                                      fs::path(record.string() + ".tmpAb12Cd"), run / "config.yaml.tmp.4194304.3.yaml"};
+  const std::vector<fs::path> kept = {run / "notes.tmp", run / "x.tmp.1", fs::path(record.string() + ".tmp.a.1")};
+  for (const fs::path& p : left) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << "left by a killed writer";
+  }
+  for (const fs::path& p : kept) std::ofstream(p) << "not a temporary file of this run";
   // A third call has nothing to do.
   const Result third = bench(args("run"));
   EXPECT_NE(third.output.find("0 done now, 4 already done"), std::string::npos) << third.output;
+  for (const fs::path& p : left) EXPECT_FALSE(fs::exists(p)) << p;
+  for (const fs::path& p : kept) EXPECT_TRUE(fs::exists(p)) << p;
+  EXPECT_EQ(readAll(run), after);
   // Other training settings in the same folder are refused, naming the record.
   const Result other = bench(args("run", "--set lr=0.5"));
   EXPECT_EQ(other.status, 1);
@@ -133,7 +158,7 @@ TEST_F(Sweep, VisualPolicyIsDeterministic) {
                         "--set train_steps=100 --set eval_episodes=2 --set eval_envs=2 --set image_size=32 "
                         "--set encoder_input_size=32 --cache '" + (dir_ / "cache").string() + "' --out ";
   ASSERT_EQ(bench(a + "'" + (dir_ / "v1").string() + "'").status, 0);
-  ASSERT_EQ(bench(a + "'" + (dir_ / "v2").string() + "' --temp").status, 0);
+  ASSERT_EQ(bench(a + "'" + (dir_ / "v2").string() + "' --temporal").status, 0);
   // Evaluation envs stepped by 1 thread instead of 2: the same record, byte for byte.
   ASSERT_EQ(bench(a + "'" + (dir_ / "v3").string() + "' --set sim_threads=1").status, 0);
   const auto v1 = readAll(dir_ / "v1"), v3 = readAll(dir_ / "v3");
