@@ -176,25 +176,9 @@ class Unpickler {
         case 'J': { std::int32_t v; std::memcpy(&v, take(4), 4); push_int(v); break; }
         case 'K': push_int(byte()); break;
         case 'M': { std::uint16_t v; std::memcpy(&v, take(2), 2); push_int(v); break; }
-        case 0x8a: case 0x8b: {                                       // LONG1, LONG4
-          std::uint32_t len = op == 0x8a ? byte() : u32();
-          if (len > 8) bad("integer too large");
-          const unsigned char* d = take(len);
-          std::int64_t v = 0;
-          for (std::uint32_t k = 0; k < len; ++k) v |= std::int64_t(d[k]) << (8 * k);
-          if (len > 0 && len < 8 && (d[len - 1] & 0x80)) v -= std::int64_t(1) << (8 * len);
-          push_int(v);
-          break;
-        }
-        case 'G': {                                                   // BINFLOAT, big-endian
-          const unsigned char* d = take(8);
-          std::uint64_t u = 0;
-          for (int k = 0; k < 8; ++k) u = (u << 8) | d[k];
-          auto o = make(PyObj::Float);
-          std::memcpy(&o->f, &u, 8);
-          push(o);
-          break;
-        }
+        case 0x8a: push_long(byte()); break;                          // LONG1
+        case 0x8b: push_long(u32()); break;                           // LONG4
+        case 'G': push_binfloat(); break;                             // BINFLOAT
         case 'X': push_str(PyObj::Str, u32()); break;                 // BINUNICODE
         case 0x8c: push_str(PyObj::Str, byte()); break;               // SHORT_BINUNICODE
         case 0x8d: push_str(PyObj::Str, u64()); break;                // BINUNICODE8
@@ -223,16 +207,7 @@ class Unpickler {
           push(o);
           break;
         }
-        case 0x85: case 0x86: case 0x87: {                            // TUPLE1..3
-          const std::size_t k = op - 0x84;
-          if (stack_.size() < k) bad("stack underflow");
-          auto o = make(PyObj::Tuple);
-          o->items.assign(stack_.end() - k, stack_.end());
-          stack_.resize(stack_.size() - k);
-          nestAll(*o);
-          push(o);
-          break;
-        }
+        case 0x85: case 0x86: case 0x87: push_tuple(op - 0x84); break;  // TUPLE1..3
         case 'a': { Obj v = pop(); nest(*expect(top(), PyObj::List), v); top()->items.push_back(v); break; }
         case 'e': case 0x90: {                                        // APPENDS, ADDITEMS
           auto items = pop_mark();
@@ -330,6 +305,33 @@ class Unpickler {
     }
   }
   void push_int(std::int64_t v) { auto o = make(PyObj::Int); o->i = v; push(o); }
+  // LONG1 / LONG4: a little-endian two's complement integer of `len` bytes (at most 8 here).
+  void push_long(std::uint32_t len) {
+    if (len > 8) bad("integer too large");
+    const unsigned char* d = take(len);
+    std::int64_t v = 0;
+    for (std::uint32_t k = 0; k < len; ++k) v |= std::int64_t(d[k]) << (8 * k);
+    if (len > 0 && len < 8 && (d[len - 1] & 0x80)) v -= std::int64_t(1) << (8 * len);
+    push_int(v);
+  }
+  // BINFLOAT: a big-endian IEEE double.
+  void push_binfloat() {
+    const unsigned char* d = take(8);
+    std::uint64_t u = 0;
+    for (int k = 0; k < 8; ++k) u = (u << 8) | d[k];
+    auto o = make(PyObj::Float);
+    std::memcpy(&o->f, &u, 8);
+    push(o);
+  }
+  // TUPLE1..3: the top `k` stack entries as a tuple.
+  void push_tuple(std::size_t k) {
+    if (stack_.size() < k) bad("stack underflow");
+    auto o = make(PyObj::Tuple);
+    o->items.assign(stack_.end() - k, stack_.end());
+    stack_.resize(stack_.size() - k);
+    nestAll(*o);
+    push(o);
+  }
   void push_str(PyObj::Kind k, std::uint64_t len) {
     const unsigned char* d = take(len);
     auto o = make(k);

@@ -192,6 +192,13 @@ struct OneDnnResNet::Impl {
     return plan;
   }
 
+  // A primitive of a plan being built, its activations named by slot until slot memory exists.
+  struct PendingStep {
+    dnnl::primitive prim;
+    std::vector<std::pair<int, memory>> fixed;  // weights, bias
+    std::vector<std::tuple<int, int, memory::desc>> bound;  // (arg, slot, desc)
+  };
+
   void build(Plan& plan) {
     // Values live in slots; slot memory is allocated after planning at the largest size used.
     struct Value {
@@ -213,11 +220,6 @@ struct OneDnnResNet::Impl {
     };
     auto release = [&](const Value& v) {
       if (v.slot >= 0) slot_used[v.slot] = false;
-    };
-    struct PendingStep {
-      dnnl::primitive prim;
-      std::vector<std::pair<int, memory>> fixed;  // weights, bias
-      std::vector<std::tuple<int, int, memory::desc>> bound;  // (arg, slot, desc)
     };
     std::vector<PendingStep> pending;
     std::size_t scratch = 0;
@@ -310,8 +312,15 @@ struct OneDnnResNet::Impl {
       pending.push_back({dnnl::reorder(pd), {{DNNL_ARG_DST, plan.output_mem}}, {{DNNL_ARG_SRC, y.slot, y.md}}});
     }
 
-    plan.input = Buffer(x.md.get_size());
-    plan.input_mem = memory(x.md, eng, plan.input.ptr);
+    bind(plan, x.md, slot_size, scratch, pending);
+  }
+
+  // Allocates the plan's input, slot and scratch memory (slot s of slot_size[s] bytes) and turns
+  // the pending primitives into steps bound to it.
+  void bind(Plan& plan, const memory::desc& input_md, const std::vector<std::size_t>& slot_size, std::size_t scratch,
+            std::vector<PendingStep>& pending) {
+    plan.input = Buffer(input_md.get_size());
+    plan.input_mem = memory(input_md, eng, plan.input.ptr);
     for (std::size_t s = 0; s < slot_size.size(); ++s) plan.slots.emplace_back(slot_size[s]);
     plan.scratch = Buffer(scratch);
     memory::desc smd({static_cast<memory::dim>(std::max<std::size_t>(scratch, 1))}, dt::u8, tag::x);

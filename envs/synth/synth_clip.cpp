@@ -119,15 +119,18 @@ Lighting sampleLighting(std::mt19937_64& rng) {
   return l;
 }
 
-}  // namespace
+// One clip's scene, drawn from `rng` in makeSynthScene: the table, two distractors, the manipulated
+// object or the drawer cabinet, and the hand, each visual with a random surface texture.
+struct SynthScene {
+  std::shared_ptr<Scene> scene;
+  HandModel hand_model;
+  int hand = -1, object = -1, drawer_link = -1;  ///< body indices; the drawer's link (-1 without one)
+  bool drawer = false;                           ///< the object is the drawer cabinet (open, close)
+  Eigen::Vector3d object_at;                     ///< m, world frame: where the object stands on the table
+  double half_height = 0, half_depth = 0;        ///< m: the object's half extents up and along world y
+};
 
-Clip makeSynthClip(uint64_t seed, int verb_class, const SynthOptions& o) {
-  if (verb_class < 0 || verb_class >= static_cast<int>(synthVerbs().size()))
-    throw std::invalid_argument("synthetic verb class " + std::to_string(verb_class) + " out of range");
-  if (o.frames < 2 || o.size < 8) throw std::invalid_argument("synthetic clips need at least 2 frames of 8 pixels");
-  std::mt19937_64 rng(seed);
-  const Verb verb = static_cast<Verb>(verb_class);
-
+SynthScene makeSynthScene(std::mt19937_64& rng, Verb verb) {
   // The scene: table, two distractors, the manipulated object (or a drawer cabinet), the hand.
   auto scene = std::make_shared<Scene>();
   const Eigen::Vector4f wood(float(sampleUniform(rng, 0.35, 0.75)), float(sampleUniform(rng, 0.25, 0.55)),
@@ -189,17 +192,25 @@ Clip makeSynthClip(uint64_t seed, int verb_class, const SynthOptions& o) {
       }
     scene->bodies[b].model = model;
   }
-  World world(scene);
-  Renderer renderer(scene);
+  return {scene, hand_model, hand, object, drawer_link, drawer, object_at, half_height, half_depth};
+}
 
-  Camera cam;
-  cam.name = "head";
-  // A head camera 0.4-0.5 m from the work area, looking down at it (the egocentric view).
-  cam.eye = Eigen::Vector3d(object_at.x() * 0.5 + sampleUniform(rng, -0.06, 0.06), object_at.y() - sampleUniform(rng, 0.3, 0.4),
-                            sampleUniform(rng, 0.28, 0.38));
-  cam.target = Eigen::Vector3d(object_at.x() + sampleUniform(rng, -0.03, 0.03), object_at.y() + 0.02, 0.05);
-  cam.fovy_deg = sampleUniform(rng, 50, 62);
+// How the hand moves in one clip, drawn from `rng` in planManipulation: the grasp pose, the
+// object's start pose, the rigid motion applied while in contact, and the approach's start pose.
+struct Manipulation {
+  Eigen::Isometry3d object_start, grasp, start;  ///< world frame
+  double curl = 0.5;                             ///< grip closure in contact, in [0, 1]
+  double drawer_from = 0, drawer_to = 0;         ///< drawer joint positions (m) at contact's start and end
+  double contact_from = 0.35, contact_to = 1.01; ///< fractions of the clip in contact
+  std::function<Eigen::Isometry3d(double)> motion;  ///< s in [0, 1] -> rigid motion in the world frame
+};
 
+Manipulation planManipulation(std::mt19937_64& rng, Verb verb, const SynthScene& sc) {
+  const std::shared_ptr<Scene>& scene = sc.scene;
+  const int object = sc.object;
+  const bool drawer = sc.drawer;
+  const Eigen::Vector3d& object_at = sc.object_at;
+  const double half_height = sc.half_height, half_depth = sc.half_depth;
   // The manipulation: grasp pose G, the object's start pose, and the motion applied while in
   // contact (a rigid motion of hand and object together), per verb.
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), fwd = Eigen::Vector3d::UnitY(), side = Eigen::Vector3d::UnitX();
@@ -269,24 +280,24 @@ Clip makeSynthClip(uint64_t seed, int verb_class, const SynthOptions& o) {
   start.translation() += Eigen::Vector3d(sampleUniform(rng, -0.08, 0.08), -sampleUniform(rng, drawer ? 0.02 : 0.06, drawer ? 0.06 : 0.12),
                                          sampleUniform(rng, 0.06, 0.12));
   const double contact_from = 0.35, contact_to = verb == kPlace ? 0.65 : 1.01;
+  return {object_start, grasp, start, curl, drawer_from, drawer_to, contact_from, contact_to, motion};
+}
 
-  Clip clip;
-  clip.id = "synth_" + std::to_string(seed);
-  clip.verb = synthVerbs()[verb_class];
-  clip.verb_class = verb_class;
-  clip.source = "synthetic:seed " + std::to_string(seed);
-  clip.fps = o.fps;
-  clip.frames = o.frames;
-  clip.height = clip.width = o.size;
-  clip.keypoints = synthKeypoints();
-  clip.fy = clip.fx = 0.5 * o.size / std::tan(cam.fovy_deg * M_PI / 360.0);
-  clip.cx = clip.cy = 0.5 * o.size;
-  RenderOptions hidden, drawn;
-  hidden.lighting = drawn.lighting = sampleLighting(rng);
-  hidden.view = View::NoRobot;
-  hidden.width = hidden.height = drawn.width = drawn.height = o.size;
+// Renders the clip's frames (with and without the hand when `o.draw_hand`) and the hand's
+// keypoints and contact flags into `clip`.
+void renderClipFrames(Clip& clip, World& world, Renderer& renderer, const Camera& cam, const RenderOptions& hidden,
+                      const RenderOptions& drawn, const SynthScene& sc, const Manipulation& m, Verb verb,
+                      const SynthOptions& o) {
+  const HandModel& hand_model = sc.hand_model;
+  const int hand = sc.hand, object = sc.object, drawer_link = sc.drawer_link;
+  const bool drawer = sc.drawer;
+  const Eigen::Isometry3d& object_start = m.object_start;
+  const Eigen::Isometry3d& grasp = m.grasp;
+  const Eigen::Isometry3d& start = m.start;
+  const double curl = m.curl, drawer_from = m.drawer_from, drawer_to = m.drawer_to;
+  const double contact_from = m.contact_from, contact_to = m.contact_to;
+  const auto& motion = m.motion;
   const Eigen::Isometry3d view = cam.view();
-  const std::vector<double> open_fingers = hand_model.curlAngles(0.05);
   for (int f = 0; f < o.frames; ++f) {
     const double t = static_cast<double>(f) / (o.frames - 1);
     Eigen::Isometry3d wrist;
@@ -339,6 +350,47 @@ Clip makeSynthClip(uint64_t seed, int verb_class, const SynthOptions& o) {
     }
     clip.contact.push_back(contact ? 1 : 0);
   }
+}
+
+}  // namespace
+
+Clip makeSynthClip(uint64_t seed, int verb_class, const SynthOptions& o) {
+  if (verb_class < 0 || verb_class >= static_cast<int>(synthVerbs().size()))
+    throw std::invalid_argument("synthetic verb class " + std::to_string(verb_class) + " out of range");
+  if (o.frames < 2 || o.size < 8) throw std::invalid_argument("synthetic clips need at least 2 frames of 8 pixels");
+  std::mt19937_64 rng(seed);
+  const Verb verb = static_cast<Verb>(verb_class);
+  // The draws from `rng` in this order: the scene, the camera, the manipulation, the lighting.
+  const SynthScene sc = makeSynthScene(rng, verb);
+  const Eigen::Vector3d& object_at = sc.object_at;
+  World world(sc.scene);
+  Renderer renderer(sc.scene);
+
+  Camera cam;
+  cam.name = "head";
+  // A head camera 0.4-0.5 m from the work area, looking down at it (the egocentric view).
+  cam.eye = Eigen::Vector3d(object_at.x() * 0.5 + sampleUniform(rng, -0.06, 0.06), object_at.y() - sampleUniform(rng, 0.3, 0.4),
+                            sampleUniform(rng, 0.28, 0.38));
+  cam.target = Eigen::Vector3d(object_at.x() + sampleUniform(rng, -0.03, 0.03), object_at.y() + 0.02, 0.05);
+  cam.fovy_deg = sampleUniform(rng, 50, 62);
+  const Manipulation m = planManipulation(rng, verb, sc);
+
+  Clip clip;
+  clip.id = "synth_" + std::to_string(seed);
+  clip.verb = synthVerbs()[verb_class];
+  clip.verb_class = verb_class;
+  clip.source = "synthetic:seed " + std::to_string(seed);
+  clip.fps = o.fps;
+  clip.frames = o.frames;
+  clip.height = clip.width = o.size;
+  clip.keypoints = synthKeypoints();
+  clip.fy = clip.fx = 0.5 * o.size / std::tan(cam.fovy_deg * M_PI / 360.0);
+  clip.cx = clip.cy = 0.5 * o.size;
+  RenderOptions hidden, drawn;
+  hidden.lighting = drawn.lighting = sampleLighting(rng);
+  hidden.view = View::NoRobot;
+  hidden.width = hidden.height = drawn.width = drawn.height = o.size;
+  renderClipFrames(clip, world, renderer, cam, hidden, drawn, sc, m, verb, o);
   clip.validate(clip.id);
   return clip;
 }
