@@ -73,6 +73,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/policy/CMakeLists.txt)
   add_subdirectory(policy)
 endif()
 add_subdirectory(bench)
+# The Python module motionbench (docs/python.md), where pybind11 is installed.
+add_subdirectory(python)
 # bench synth renders synthetic clips (envs_synth needs the clip datasets of encoder/).
 target_link_libraries(bench PRIVATE envs_synth)
 
