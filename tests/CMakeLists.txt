@@ -27,6 +27,19 @@ endif()
 if(TARGET policy)
   mb_add_tests(policy policy)
 endif()
+# The Python module (python/; docs/python.md): each tests/python/test_*.py as one unittest run
+# by the Python the module is built for, with the module's folder on PYTHONPATH (label python).
+if(TARGET motionbench_core)
+  file(GLOB MB_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${MB_PYTHON_TESTS})
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME python_${name} COMMAND ${MB_PYTHON_EXECUTABLE} -m unittest -v ${name}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${MB_PYTHON_DIR};MB_BENCH_EXE=$<TARGET_FILE:bench>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()
+
 # `bench run --launcher slurm` against a real single-node cluster (tools/slurm-local; label slurm;
 # skipped, exit 77, where SLURM is not installed or not root).
 add_test(NAME slurm_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:bench>

@@ -12,8 +12,9 @@ With gymnasium installed, every task is also registered as gymnasium.make(motion
 
 from . import _core
 from .env import Env
+from .evaluate import evaluate, evaluation_seeds
 
-__all__ = ["Env", "make", "tasks", "load_demos", "gym_id"]
+__all__ = ["Env", "make", "tasks", "load_demos", "gym_id", "evaluate", "evaluation_seeds"]
 
 
 def tasks():
