@@ -2,6 +2,7 @@
 (images, proprio, object state, simulation states, expert actions, rewards) are those a Python loop
 over the same seeds observes, and stepping several environments in parallel threads changes nothing."""
 
+import sys
 import threading
 import unittest
 
@@ -102,6 +103,42 @@ class ParallelThreads(unittest.TestCase):
             for a, b in zip(parallel[s], sequential[s]):
                 np.testing.assert_array_equal(a[0]["corner_image"], b[0]["corner_image"])
                 np.testing.assert_array_equal(a[1], b[1])
+
+    def test_steps_release_the_gil(self):
+        # With a switch interval far beyond the test, a thread gets the GIL only when its holder
+        # releases it. The main thread steps its env; the other thread can step its own env in
+        # between only if step() releases the GIL (otherwise it waits until the join).
+        main_env, other_env = motionbench.make(TASK, size=SIZE), motionbench.make(TASK, size=SIZE)
+        main_env.reset(seed=1)
+        other_env.reset(seed=2)
+        action = np.zeros(main_env.action_space.shape)
+        progress, stop = [0], [False]
+
+        def other():
+            while not stop[0]:
+                *_, terminated, truncated, _ = other_env.step(action)
+                if terminated or truncated:
+                    other_env.reset(seed=2)
+                progress[0] += 1
+
+        interval = sys.getswitchinterval()
+        sys.setswitchinterval(1000.0)
+        try:
+            thread = threading.Thread(target=other)
+            thread.start()
+            seen = 0
+            for _ in range(500):
+                *_, terminated, truncated, _ = main_env.step(action)
+                if terminated or truncated:
+                    main_env.reset(seed=1)
+                seen = progress[0]
+                if seen > 0:
+                    break
+            stop[0] = True
+            thread.join()
+        finally:
+            sys.setswitchinterval(interval)
+        self.assertGreater(seen, 0, "the other thread never stepped while this one did: step() holds the GIL")
 
     def test_one_env_shared_by_threads_is_serialized(self):
         env = motionbench.make(TASK, size=SIZE)
