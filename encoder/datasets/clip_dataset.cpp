@@ -28,6 +28,7 @@ void writeDataset(H5::H5File& f, const std::string& name, const H5::PredType& ty
                   const void* data, bool compress) {
   H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
   H5::DSetCreatPropList props;
+  H5Pset_obj_track_times(props.getId(), false);  // no creation time: the same clip, the same bytes
   if (compress && dims[0] > 0) {
     std::vector<hsize_t> chunk = dims;
     chunk[0] = 1;

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <unistd.h>
 
 namespace mb {
@@ -129,7 +131,25 @@ TEST(SynthCommand, WritesADatasetOfAllVerbs) {
   EXPECT_EQ(d.index().clips.size(), 8u);
   EXPECT_EQ(d.index().verbs, synthVerbs());
   for (int i = 0; i < 8; ++i) EXPECT_EQ(d.read(d.index().clips[i]).verb_class, i);
+  // The same command on one thread, more than a second later (HDF5 keeps object times in seconds
+  // unless told not to): every file byte-identical.
+  ::sleep(2);
+  const std::filesystem::path again = dir.string() + "_again";
+  std::filesystem::remove_all(again);
+  const mb::testing::ProcessRun rerun =
+      mb::testing::runBench("synth --clips 8 --frames 4 --size 32 --threads 1 --out '" + again.string() + "'");
+  ASSERT_EQ(rerun.status, 0) << rerun.output;
+  auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::filesystem::path twin = again / std::filesystem::relative(e.path(), dir);
+    EXPECT_TRUE(bytes(e.path()) == bytes(twin)) << e.path().filename() << " differs between two runs";
+  }
   std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(again);
 }
 
 }  // namespace
