@@ -13,6 +13,7 @@ const TaskRegistration kRegistration("kitchen/sdoor-open", [] { return std::make
 
 SdoorOpenTask::SdoorOpenTask()
     : KitchenTask("kitchen/sdoor-open", "right_cap2", "slide_cabinet", "slide_door", 0.44) {
+  info_.revision = 9;  // the kitchen's revision 8 and the expert's gain 1.0 instead of 0.7
   handle_ = scene_->bodies[interest_.body].model->linkIndex("slide_handle");
 }
 

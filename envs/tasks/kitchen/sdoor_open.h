@@ -32,7 +32,7 @@ class SdoorOpenTask : public KitchenTask {
   static constexpr double kInSlope = 0.6;
   /// How far back (m) along the line into the contact point the target stays while the tcp is off that line.
   static constexpr double kStandoff = 0.10;
-  static constexpr double kGain = 0.7;           ///< gain on the joint step (expertMove)
+  static constexpr double kGain = 1.0;           ///< gain on the joint step (expertMove)
 };
 
 }  // namespace mb
