@@ -75,10 +75,34 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& geom, const urdf::Pose& origi
   return g;
 }
 
+/// Throws std::runtime_error naming `path` and the byte offset of the first NUL byte or malformed
+/// UTF-8 sequence of `text` (a lead byte whose continuation bytes are missing, a stray continuation
+/// byte, 0xC0/0xC1 or 0xF5-0xFF). TinyXML, urdfdom's parser, steps over a multi-byte sequence by its
+/// lead byte's length without looking for the end of the text, so a truncated sequence at the end
+/// makes it read past its buffer (found by tests/fuzz/urdf_fuzz); a NUL would silently end the text.
+void requireUtf8(const std::string& text, const std::string& path) {
+  const auto fail = [&](std::size_t at, const std::string& what) {
+    throw std::runtime_error(path + ": invalid URDF: " + what + " at byte " + std::to_string(at));
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    if (lead == 0) fail(i, "a NUL byte");
+    const std::size_t length = lead < 0x80 ? 1 : lead >= 0xC2 && lead <= 0xDF ? 2 : lead >= 0xE0 && lead <= 0xEF ? 3
+                               : lead >= 0xF0 && lead <= 0xF4 ? 4 : 0;
+    if (length == 0) fail(i, "a byte that cannot start a UTF-8 character");
+    if (i + length > text.size()) fail(i, "a UTF-8 character cut off by the end of the file");
+    for (std::size_t k = 1; k < length; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) fail(i, "a malformed UTF-8 character");
+    i += length;
+  }
+}
+
 }  // namespace
 
 BodyModel loadUrdf(const std::string& path, bool fixed_base) {
-  requireRegularFile(path, "URDF");  // a folder or device is an error naming it, not urdfdom's
+  // A folder or device is an error naming it, not urdfdom's; the text is checked before TinyXML sees it.
+  const std::string text = readFileBytes(path, "URDF", std::uintmax_t(64) << 20);
+  requireUtf8(text, path);
   urdf::ModelInterfaceSharedPtr urdf;
   std::string messages;
   {
@@ -86,7 +110,7 @@ BodyModel loadUrdf(const std::string& path, bool fixed_base) {
     std::lock_guard<std::mutex> lock(console_mutex);
     CaptureHandler handler;
     console_bridge::useOutputHandler(&handler);
-    urdf = urdf::parseURDFFile(path);
+    urdf = urdf::parseURDF(text);
     console_bridge::restorePreviousOutputHandler();
     messages = handler.messages;
   }

@@ -596,6 +596,30 @@ TEST_F(BrokenUrdf, FoldersWhereFilesAreExpectedAreNamed) {
       << msg;
 }
 
+// TinyXML steps over a multi-byte character by its lead byte's length, past the end of a text cut
+// off inside one (urdf_fuzz found the overread): such a file, or one with a NUL byte, is refused
+// with the byte's offset before TinyXML reads it; well-formed UTF-8 still loads.
+TEST_F(BrokenUrdf, MalformedUtf8NamesTheFileAndTheByte) {
+  const std::string head = "<?xml version=\"1.0\"?>\n<robot name=\"x\">";
+  const std::string body = R"(<link name="a"><inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link></robot>
+)";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {head + "\xF0", "cut off by the end of the file at byte " + std::to_string(head.size())},
+      {head + "\xC3(" + body, "a malformed UTF-8 character at byte " + std::to_string(head.size())},
+      {head + "\xFF" + body, "cannot start a UTF-8 character at byte " + std::to_string(head.size())},
+      {head + std::string(1, '\0') + body, "a NUL byte at byte " + std::to_string(head.size())},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = write("utf8_" + std::to_string(i) + ".urdf", cases[i].first);
+    const std::string msg = loadError(path);
+    EXPECT_NE(msg.find(path + ": invalid URDF: "), std::string::npos) << msg;
+    EXPECT_NE(msg.find(cases[i].second), std::string::npos) << msg;
+  }
+  const BodyModel body_model = loadUrdf(write("utf8_ok.urdf", head + "<!-- gr\xC3\xBC\xC3\x9F" "e \xE2\x86\x92 -->" + body), true);
+  EXPECT_EQ(body_model.name, "x");
+}
+
 TEST_F(BrokenUrdf, MissingFileNamesTheFile) {
   const std::string path = (dir_ / "absent.urdf").string();
   const std::string msg = loadError(path);
