@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <unistd.h>
 
 namespace mb::bench {
@@ -15,6 +16,25 @@ std::string formatDuration(double seconds) {
   else
     std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
   return buf;
+}
+
+JobContext jobContextFromEnvironment() {
+  JobContext job;
+  if (const char* stage = std::getenv("MB_JOB_STAGE")) job.stage = stage;
+  if (const char* start = std::getenv("MB_JOB_START")) {
+    char* end = nullptr;
+    const double v = std::strtod(start, &end);
+    if (end != start && *end == '\0' && std::isfinite(v) && v >= 0) job.start_epoch_s = v;
+  }
+  return job;
+}
+
+std::string formatJobPrefix(const JobContext& job, double now_epoch_s) {
+  if (job.stage.empty()) return "";
+  std::string text = "[" + job.stage;
+  if (job.start_epoch_s >= 0 && now_epoch_s >= job.start_epoch_s)
+    text += ", " + formatDuration(now_epoch_s - job.start_epoch_s) + " into the job";
+  return text + "] ";
 }
 
 std::string Progress::format(const std::string& label, int64_t done, int64_t total, double elapsed_s,
@@ -39,7 +59,7 @@ std::string Progress::format(const std::string& label, int64_t done, int64_t tot
 }
 
 Progress::Progress(std::string label, int64_t total, Mode mode, std::FILE* out)
-    : label_(std::move(label)), total_(std::max<int64_t>(total, 0)), mode_(mode), out_(out) {
+    : label_(std::move(label)), job_(jobContextFromEnvironment()), total_(std::max<int64_t>(total, 0)), mode_(mode), out_(out) {
   if (mode_ == Mode::Auto) mode_ = (out_ && isatty(fileno(out_))) ? Mode::Tty : Mode::Lines;
   if (!out_) mode_ = Mode::Off;
   start_ = last_draw_ = std::chrono::steady_clock::now();
@@ -82,7 +102,9 @@ void Progress::draw(bool final_line) {
   auto now = std::chrono::steady_clock::now();
   last_draw_ = now;
   double elapsed = std::chrono::duration<double>(now - start_).count();
-  std::string text = format(label_, done_, total_, elapsed);
+  const double now_epoch_s =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  std::string text = formatJobPrefix(job_, now_epoch_s) + format(label_, done_, total_, elapsed);
   if (mode_ == Mode::Tty) {
     std::fprintf(out_, "\r%s\033[K%s", text.c_str(), final_line ? "\n" : "");
   } else {

@@ -1,7 +1,8 @@
 #pragma once
 // A progress bar for long runs: label, done/total, rate per second and ETA.
 // On a terminal it is redrawn in place; otherwise it prints a plain line every ~5 %.
-// Wall-clock time is used for display only, never for decisions.
+// Wall-clock time is used for display only, never for decisions. Inside a main job
+// (tools/run-default) every bar is prefixed with the job's stage and its time so far.
 
 #include <chrono>
 #include <cstdint>
@@ -10,6 +11,21 @@
 #include <string>
 
 namespace mb::bench {
+
+/// Where a bar stands in the main job that runs it: tools/run-default exports MB_JOB_STAGE (e.g.
+/// "run-default stage 7 of 10: benchmark sweep") and MB_JOB_START (the job's start, seconds since the
+/// Unix epoch) before each command it runs.
+struct JobContext {
+  std::string stage;            ///< empty outside a main job
+  double start_epoch_s = -1;    ///< negative when unknown
+};
+
+/// The JobContext of this process's environment (empty stage when MB_JOB_STAGE is unset or empty).
+JobContext jobContextFromEnvironment();
+
+/// The prefix of a bar inside a job, "[STAGE, M:SS into the job] " (without the time when the
+/// start is unknown), or "" outside one; `now_epoch_s` in seconds since the Unix epoch.
+std::string formatJobPrefix(const JobContext& job, double now_epoch_s);
 
 class Progress {
  public:
@@ -37,6 +53,7 @@ class Progress {
   void draw(bool final_line);
 
   std::string label_;
+  JobContext job_;
   int64_t total_;
   Mode mode_;
   std::FILE* out_;

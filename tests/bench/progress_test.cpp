@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,6 +35,31 @@ TEST(Progress, Format) {
   EXPECT_EQ(Progress::format("x", 10, 10, 4.0, 4), "x [####] 10/10 2.50/s in 0:04");
   EXPECT_EQ(mb::bench::formatDuration(3725), "1:02:05");
   EXPECT_EQ(mb::bench::formatDuration(65), "1:05");
+}
+
+// Inside the main job every bar says the job's stage and how long the job has run.
+TEST(Progress, BarsInsideTheMainJobNameItsStage) {
+  mb::bench::JobContext job{"run-default stage 7 of 10: benchmark sweep", 1000.0};
+  EXPECT_EQ(mb::bench::formatJobPrefix(job, 1754.0), "[run-default stage 7 of 10: benchmark sweep, 12:34 into the job] ");
+  job.start_epoch_s = -1;
+  EXPECT_EQ(mb::bench::formatJobPrefix(job, 1754.0), "[run-default stage 7 of 10: benchmark sweep] ");
+  EXPECT_EQ(mb::bench::formatJobPrefix(mb::bench::JobContext{}, 1754.0), "");
+
+  ::setenv("MB_JOB_STAGE", "stage 2 of 3: demos", 1);
+  ::setenv("MB_JOB_START", "not a time", 1);
+  std::FILE* f = std::tmpfile();
+  {
+    Progress p("job", 2, Progress::Mode::Lines, f);
+    p.advance(2);
+  }
+  ::unsetenv("MB_JOB_STAGE");
+  ::unsetenv("MB_JOB_START");
+  const mb::bench::JobContext unset = mb::bench::jobContextFromEnvironment();
+  EXPECT_TRUE(unset.stage.empty());
+  EXPECT_LT(unset.start_epoch_s, 0);
+  const std::string out = readAll(f);
+  std::fclose(f);
+  EXPECT_EQ(out.rfind("[stage 2 of 3: demos] job [", 0), 0u) << out;
 }
 
 TEST(Progress, PlainLinesAboutEveryFivePercent) {
