@@ -11,11 +11,13 @@ under assets/ differs from what the generator would write (for CI and tests). `-
 
 Everything here is authored by the project: primitive boxes, cylinders and spheres, and meshes
 built from capsule chains, rounded boxes and surfaces of revolution. The robots' kinematic
-parameters are the published facts of the Rethink Sawyer and the Franka Emika Panda; see
+parameters are the published facts of the Rethink Sawyer and the Franka Emika Panda and
+robosuite's Jaco model of the Kinova 7-DoF arm; see
 docs/assets.md for the list and the sources. The pieces live in tools/assetgen/ by what they make:
   geometry.py   linear algebra, poses, number formatting, triangle meshes
   urdf.py       geometry elements, links, joints, the URDF writer
-  robots.py     the gripper, the arms and their description files
+  robots.py     the gripper, the Sawyer and Panda arms and their description files
+  jaco.py       the Jaco-like arm with its three-finger hand and its description file
   objects.py    pieces shared by the suites (tables, handle bars)
   metaworld.py, robosuite.py, kitchen.py   each suite's task objects
 """
@@ -24,6 +26,7 @@ import os
 import sys
 
 from assetgen.geometry import vec
+from assetgen.jaco import jaco_assets
 from assetgen.kitchen import kitchen_objects
 from assetgen.metaworld import metaworld_objects
 from assetgen.robosuite import robosuite_objects
@@ -38,6 +41,11 @@ def build():
     files = {}
     summary = {}
     urdfs, mesh_files, descriptions, tcps = robot_assets()
+    jaco_urdfs, jaco_meshes, jaco_descriptions, jaco_tcp = jaco_assets()
+    urdfs.update(jaco_urdfs)
+    mesh_files += jaco_meshes
+    descriptions.update(jaco_descriptions)
+    tcps.update(jaco_tcp)
     kitchen_urdfs, kitchen_meshes = kitchen_objects()
     mesh_files += kitchen_meshes
     urdfs.update(metaworld_objects())

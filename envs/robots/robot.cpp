@@ -95,6 +95,19 @@ double Robot::gripperOpening(const World& world) const {
   return sum;
 }
 
+double Robot::gripperGap(const World& world) const {
+  const double opening = gripperOpening(world);
+  const auto& table = description_.gap;
+  if (table.empty()) return opening;
+  if (opening <= table.front().first) return table.front().second;
+  for (size_t i = 1; i < table.size(); ++i)
+    if (opening <= table[i].first) {
+      const double t = (opening - table[i - 1].first) / (table[i].first - table[i - 1].first);
+      return table[i - 1].second + t * (table[i].second - table[i - 1].second);
+    }
+  return table.back().second;
+}
+
 void Robot::resetArm(World& world, const Eigen::VectorXd& q) const {
   for (int k = 0; k < armSize(); ++k) {
     world.setJointPosition(body_, chain_->jointLinks()[k], q[k]);

@@ -63,6 +63,10 @@ class Robot {
   /// towards open (joint units; for the two-finger gripper the gap between the pads in m, 0 closed,
   /// 0.08 fully open).
   double gripperOpening(const World& world) const;
+  /// The gap (m) between the hand's opposed pads at the grasp frame: the description's gap table
+  /// at gripperOpening (linear between its rows, held at its first and last), or the opening itself
+  /// where the description has no table (the two-finger gripper's opening is its gap).
+  double gripperGap(const World& world) const;
 
   /// Puts the arm at `q` at rest with its servos holding it, fingers open (for resets).
   void resetArm(World& world, const Eigen::VectorXd& q) const;

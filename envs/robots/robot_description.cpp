@@ -62,6 +62,21 @@ RobotDescription loadRobotDescription(const std::string& path) {
     if (f.open == f.closed) fail(path, where + ": open and closed are the same joint value");
     d.fingers.push_back(f);
   }
+  if (const YAML::Node gap = hand["gap"]) {
+    if (!gap.IsSequence() || gap.size() < 2) fail(path, "hand.gap must be a list of at least two [opening, gap] pairs");
+    for (size_t i = 0; i < gap.size(); ++i) {
+      const std::string where = "hand.gap[" + std::to_string(i) + "]";
+      std::pair<double, double> row;
+      try {
+        if (!gap[i].IsSequence() || gap[i].size() != 2) throw YAML::Exception(YAML::Mark::null_mark(), "");
+        row = {gap[i][0].as<double>(), gap[i][1].as<double>()};
+      } catch (const YAML::Exception&) {
+        fail(path, where + " must be a pair [opening, gap] of numbers");
+      }
+      if (!d.gap.empty() && row.first <= d.gap.back().first) fail(path, where + ": openings must increase");
+      d.gap.push_back(row);
+    }
+  }
   return d;
 }
 

@@ -4,6 +4,7 @@
 // fingers is a constant of the code.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mb {
@@ -24,12 +25,17 @@ struct RobotDescription {
   std::string grasp_frame;  ///< link whose frame is the grasp frame (z axis out of the hand)
   std::string hand_root;    ///< this link and every link below it form the end effector
   std::vector<FingerDescription> fingers;  ///< actuated fingers, in servo and action order
+  /// The hand's gap (m) between its opposed pads at the grasp frame as a function of its opening
+  /// (Robot::gripperOpening, joint units): (opening, gap) pairs, openings increasing, linear between
+  /// them. Empty when the opening is the gap itself (the two-finger gripper).
+  std::vector<std::pair<double, double>> gap;
 };
 
 /// Reads a description file (YAML: urdf, grasp_frame, hand.root, hand.fingers[{link, open,
-/// closed}]); the urdf path is relative to the file's folder unless absolute. Throws
+/// closed}], optionally hand.gap[[opening, gap], ...]); the urdf path is relative to the file's folder unless absolute. Throws
 /// std::runtime_error naming the file and the problem for a missing file, bad YAML, a missing or
-/// mistyped key, or a finger whose open and closed values are equal. `fingers` may be empty.
+/// mistyped key, a finger whose open and closed values are equal, or a gap table with fewer than
+/// two rows or openings not increasing. `fingers` may be empty.
 RobotDescription loadRobotDescription(const std::string& path);
 
 }  // namespace mb

@@ -33,36 +33,45 @@ Camera roboSuiteTwoArmAgentView() {
 
 namespace {
 
-/// robosuite's Panda start joints (panda_robot.py's init_qpos).
-Eigen::VectorXd pandaHome() {
+/// robosuite's start joints (init_qpos of panda_robot.py and jaco_robot.py).
+Eigen::VectorXd homeOf(RoboSuiteRobot robot) {
   Eigen::VectorXd q(7);
-  q << 0, M_PI / 16, 0, -M_PI / 2 - M_PI / 3, 0, M_PI - 0.2, M_PI / 4;
+  if (robot == RoboSuiteRobot::Panda)
+    q << 0, M_PI / 16, 0, -M_PI / 2 - M_PI / 3, 0, M_PI - 0.2, M_PI / 4;
+  else
+    q << 3.192, 3.680, -0.000, 1.170, 0.050, 3.760, 3.142;
   return q;
 }
 
 }  // namespace
 
-RoboSuiteArm pandaAtTable() {
+std::string roboSuiteRobotName(RoboSuiteRobot robot) { return robot == RoboSuiteRobot::Panda ? "panda" : "jaco"; }
+
+RoboSuiteArm pandaAtTable() { return armAtTable(RoboSuiteRobot::Panda); }
+
+std::vector<RoboSuiteArm> opposedPandas() { return opposedArms(RoboSuiteRobot::Panda); }
+
+RoboSuiteArm armAtTable(RoboSuiteRobot robot) {
   RoboSuiteArm a;
-  a.name = "panda";
-  a.description = "robots/panda.yaml";
+  a.name = roboSuiteRobotName(robot);
+  a.description = "robots/" + a.name + ".yaml";
   a.base_pose = poseXYZYaw(-0.56, 0, 0.912);
-  a.home = pandaHome();
+  a.home = homeOf(robot);
   a.workspace.low = Eigen::Vector3d(-0.45, -0.4, kRoboSuiteTableTop + 0.005);
   a.workspace.high = Eigen::Vector3d(0.4, 0.4, kRoboSuiteTableTop + 0.6);
   return a;
 }
 
-std::vector<RoboSuiteArm> opposedPandas() {
+std::vector<RoboSuiteArm> opposedArms(RoboSuiteRobot robot) {
   std::vector<RoboSuiteArm> arms;
   for (int i = 0; i < 2; ++i) {
     const double yaw = i == 0 ? M_PI / 2 : -M_PI / 2;
     const Eigen::Vector2d xy = Eigen::Rotation2Dd(yaw) * Eigen::Vector2d(-0.6, 0);
     RoboSuiteArm a;
-    a.name = "panda" + std::to_string(i);
-    a.description = "robots/panda.yaml";
+    a.name = roboSuiteRobotName(robot) + std::to_string(i);
+    a.description = "robots/" + roboSuiteRobotName(robot) + ".yaml";
     a.base_pose = poseXYZYaw(xy.x(), xy.y(), 0.912, yaw);
-    a.home = pandaHome();
+    a.home = homeOf(robot);
     // The space between the two bases, from 0.2 m below to 0.7 m above their height.
     a.workspace.low = Eigen::Vector3d(-0.5, -0.5, 0.712);
     a.workspace.high = Eigen::Vector3d(0.5, 0.5, 1.612);
@@ -113,7 +122,7 @@ Eigen::VectorXd RoboSuiteTask::proprio() const {
     p.head<3>() = t.translation();
     p.segment<3>(3) = t.linear().col(0);
     p.segment<3>(6) = t.linear().col(1);
-    p[9] = robots_.robot(i).gripperOpening(*world_);
+    p[9] = robots_.robot(i).gripperGap(*world_);
     return p;
   });
 }

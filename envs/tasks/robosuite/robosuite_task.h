@@ -27,12 +27,22 @@ struct RoboSuiteArm {
 /// but the floor, which the scene does not model).
 enum class RoboSuiteArena { Table, Empty };
 
-/// robosuite's Panda at the end of the table: base at (-0.56, 0, 0.912), start joints
-/// (0, pi/16, 0, -pi/2 - pi/3, 0, pi - 0.2, pi/4), body "panda".
+/// The single-arm robots robosuite's tasks are built with (docs/robots.md): the Panda-like arm
+/// with the two-finger gripper, the Jaco-like arm with the three-finger hand.
+enum class RoboSuiteRobot { Panda, Jaco };
+/// The robot's name as task ids, body names and description files spell it ("panda", "jaco").
+std::string roboSuiteRobotName(RoboSuiteRobot robot);
+/// robosuite's arm at the end of the table: base at (-0.56, 0, 0.912) (the "table" offset
+/// -0.16 - 0.8 / 2 and the mount height, the same for both robots), the robot's start joints
+/// (robosuite's init_qpos), body named after the robot.
+RoboSuiteArm armAtTable(RoboSuiteRobot robot);
+/// armAtTable(RoboSuiteRobot::Panda): start joints (0, pi/16, 0, -pi/2 - pi/3, 0, pi - 0.2, pi/4).
 RoboSuiteArm pandaAtTable();
-/// robosuite's two-arm "opposed" configuration of two Pandas (bodies "panda0", "panda1"): arm i at
-/// yaw theta_i (+pi/2, -pi/2), position Rz(theta_i) (-0.6, 0, 0) at height 0.912, facing each
-/// other across the world origin; robosuite's Panda start joints.
+/// robosuite's two-arm "opposed" configuration of two arms of `robot` (bodies NAME0, NAME1): arm i
+/// at yaw theta_i (+pi/2, -pi/2), position Rz(theta_i) (-0.6, 0, 0) at height 0.912, facing each
+/// other across the world origin; the robot's start joints.
+std::vector<RoboSuiteArm> opposedArms(RoboSuiteRobot robot);
+/// opposedArms(RoboSuiteRobot::Panda) (bodies "panda0", "panda1").
 std::vector<RoboSuiteArm> opposedPandas();
 
 class RoboSuiteTask : public Task {
@@ -44,13 +54,15 @@ class RoboSuiteTask : public Task {
   void finalizeRoboSuite(std::vector<Camera> cameras);
 
   int substepsPerEnvStep() const override { return 20; }  // 20 x 2.5 ms = 50 ms (20 Hz control)
-  /// Per arm: grasp-frame position (m, world), the grasp frame's x and y axes (world), gripper
-  /// opening (m): 10 entries per arm, side by side.
+  /// Per arm: grasp-frame position (m, world), the grasp frame's x and y axes (world), the gap
+  /// between the hand's pads (m, Robot::gripperGap): 10 entries per arm, side by side.
   Eigen::VectorXd proprio() const override;
   /// Every arm at its home, hands open.
   void resetRobot();
   /// Grasp frame of arm `arm` (world frame).
   Eigen::Isometry3d tcp(int arm = 0) const { return robots_.robot(arm).graspPose(*world_); }
+  /// Gap (m) between the pads of arm `arm`'s hand (Robot::gripperGap).
+  double gripperGap(int arm = 0) const { return robots_.robot(arm).gripperGap(*world_); }
   /// Expert action (7-D) of arm `arm`: grasp frame towards `position` (m, world frame) and turned
   /// by `rotation` (axis-angle, rad, world frame), each proportional with gain `gain` and saturated
   /// with its direction kept (translation at `max_speed`, a fraction of the largest step), gripper

@@ -1,4 +1,4 @@
-#include "envs/tasks/robosuite/panda_door.h"
+#include "envs/tasks/robosuite/door.h"
 
 #include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
@@ -10,7 +10,8 @@
 namespace mb {
 
 namespace {
-const TaskRegistration kRegistration("robosuite/panda-door", [] { return std::make_unique<PandaDoorTask>(); });
+const TaskRegistration kPanda("robosuite/panda-door", [] { return std::make_unique<DoorTask>(RoboSuiteRobot::Panda); });
+const TaskRegistration kJaco("robosuite/jaco-door", [] { return std::make_unique<DoorTask>(RoboSuiteRobot::Jaco); });
 
 // robosuite's door table: 0.8 x 0.3 x 0.05, its top centre at (-0.2, -0.35, 0.8).
 const Eigen::Vector3d kTableOffset(-0.2, -0.35, 0.8);
@@ -27,7 +28,8 @@ Camera doorAgentView() {
 }
 }  // namespace
 
-PandaDoorTask::PandaDoorTask() : RoboSuiteTask("robosuite/panda-door", 80, RoboSuiteArena::Empty, {pandaAtTable()}) {
+DoorTask::DoorTask(RoboSuiteRobot robot)
+    : RoboSuiteTask("robosuite/" + roboSuiteRobotName(robot) + "-door", 80, RoboSuiteArena::Empty, {armAtTable(robot)}) {
   addAssetBody(*building_, "table", "objects/table_robosuite_door.urdf",
                poseXYZYaw(kTableOffset.x(), kTableOffset.y(), kTableOffset.z()), true, 1.0);
   const Eigen::Isometry3d nominal = poseXYZYaw(kTableOffset.x() + 0.08, kTableOffset.y(), 1.1, -M_PI / 2);
@@ -42,7 +44,7 @@ PandaDoorTask::PandaDoorTask() : RoboSuiteTask("robosuite/panda-door", 80, RoboS
   finalizeRoboSuite({doorAgentView()});
 }
 
-void PandaDoorTask::resetTask(std::mt19937_64& rng) {
+void DoorTask::resetTask(std::mt19937_64& rng) {
   resetRobot();
   // robosuite's placement: x in [0.07, 0.09], y in [-0.01, 0.01] from the table offset, yaw in
   // [-pi/2 - 0.25, -pi/2], root at the door's centre height 1.1.
@@ -53,13 +55,13 @@ void PandaDoorTask::resetTask(std::mt19937_64& rng) {
   world_->setBasePose(door_, pose);
 }
 
-bool PandaDoorTask::successPredicate() const { return hinge() > 0.3; }
+bool DoorTask::successPredicate() const { return hinge() > 0.3; }
 
-Eigen::Vector3d PandaDoorTask::graspPoint() const {
+Eigen::Vector3d DoorTask::graspPoint() const {
   return latchFrame() * Eigen::Vector3d(0, -kGraspDepth, 0);
 }
 
-Eigen::Matrix3d PandaDoorTask::graspRotation() const {
+Eigen::Matrix3d DoorTask::graspRotation() const {
   const Eigen::Matrix3d l = latchFrame().linear();
   Eigen::Matrix3d r;
   r.col(2) = l.col(1);   // approach: into the door along the handle axis
@@ -68,7 +70,7 @@ Eigen::Matrix3d PandaDoorTask::graspRotation() const {
   return r;
 }
 
-Eigen::VectorXd PandaDoorTask::objectState() const {
+Eigen::VectorXd DoorTask::objectState() const {
   const Eigen::Matrix3d l = latchFrame().linear();
   Eigen::VectorXd s(11);
   s.head<3>() = graspPoint();
@@ -79,12 +81,12 @@ Eigen::VectorXd PandaDoorTask::objectState() const {
   return s;
 }
 
-Eigen::VectorXd PandaDoorTask::expertAction() {
+Eigen::VectorXd DoorTask::expertAction() {
   const Eigen::Isometry3d t = tcp();
   const Eigen::Vector3d g = graspPoint();
   const Eigen::Matrix3d l = latchFrame().linear();
   const Eigen::Vector3d out = -l.col(1);  // the handle axis, out towards the robot
-  const double opening = robots_.robot(0).gripperOpening(*world_);
+  const double opening = gripperGap();
   // Orientation error towards the grasp orientation (axis-angle, world).
   const Eigen::AngleAxisd err(graspRotation() * t.linear().transpose());
   const Eigen::Vector3d turn_to_grasp = err.angle() * err.axis();

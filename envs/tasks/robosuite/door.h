@@ -1,5 +1,5 @@
 #pragma once
-// robosuite/panda-door: open a latched door (robosuite's Door with use_latch): turn the handle,
+// robosuite/panda-door and robosuite/jaco-door: open a latched door, with either arm (robosuite's Door with use_latch): turn the handle,
 // then pull the door open. Success: hinge angle above 0.3 rad. Object state: the grasp point on
 // the handle's base (m, world), the door's outward normal (world, unit), hinge and latch angles
 // (rad), the vector from the tcp to the grasp point (m, world).
@@ -8,9 +8,10 @@
 
 namespace mb {
 
-class PandaDoorTask : public RoboSuiteTask {
+class DoorTask : public RoboSuiteTask {
  public:
-  PandaDoorTask();
+  /// The door task built with `robot` (id robosuite/NAME-door).
+  explicit DoorTask(RoboSuiteRobot robot);
   Eigen::VectorXd expertAction() override;
 
  protected:

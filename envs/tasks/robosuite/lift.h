@@ -1,5 +1,5 @@
 #pragma once
-// robosuite/panda-lift: pick up a cube from the table. Success: cube bottom more than 0.04 m
+// robosuite/panda-lift and robosuite/jaco-lift: pick up a cube from the table, with either arm. Success: cube bottom more than 0.04 m
 // above the table. Object state: cube position (m, world), sin/cos of 4 x its yaw, the vector from
 // the tcp to the cube (m, world), sin/cos of 4 x (cube yaw - gripper yaw).
 
@@ -7,9 +7,10 @@
 
 namespace mb {
 
-class PandaLiftTask : public RoboSuiteTask {
+class LiftTask : public RoboSuiteTask {
  public:
-  PandaLiftTask();
+  /// The lift task built with `robot` (id robosuite/NAME-lift).
+  explicit LiftTask(RoboSuiteRobot robot);
   Eigen::VectorXd expertAction() override;
 
  protected:

@@ -1,4 +1,4 @@
-#include "envs/tasks/robosuite/panda_lift.h"
+#include "envs/tasks/robosuite/lift.h"
 
 #include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
@@ -10,16 +10,18 @@
 namespace mb {
 
 namespace {
-const TaskRegistration kRegistration("robosuite/panda-lift", [] { return std::make_unique<PandaLiftTask>(); });
+const TaskRegistration kPanda("robosuite/panda-lift", [] { return std::make_unique<LiftTask>(RoboSuiteRobot::Panda); });
+const TaskRegistration kJaco("robosuite/jaco-lift", [] { return std::make_unique<LiftTask>(RoboSuiteRobot::Jaco); });
 }  // namespace
 
-PandaLiftTask::PandaLiftTask() : RoboSuiteTask("robosuite/panda-lift", 80) {
+LiftTask::LiftTask(RoboSuiteRobot robot)
+    : RoboSuiteTask("robosuite/" + roboSuiteRobotName(robot) + "-lift", 80, RoboSuiteArena::Table, {armAtTable(robot)}) {
   cube_ = addAssetBody(*building_, "cube", "objects/cube.urdf", poseXYZYaw(0, 0, kTableTop + kHalf), false, 1.0);
   info_.cameras = {"agentview"};
   finalizeRoboSuite({roboSuiteAgentView()});
 }
 
-void PandaLiftTask::resetTask(std::mt19937_64& rng) {
+void LiftTask::resetTask(std::mt19937_64& rng) {
   resetRobot();
   // robosuite's placement: x, y in [-0.03, 0.03], any rotation about z.
   const Eigen::Vector3d p = sampleUniform(rng, {-0.03, -0.03, 0}, {0.03, 0.03, 0});
@@ -27,15 +29,15 @@ void PandaLiftTask::resetTask(std::mt19937_64& rng) {
   world_->setBasePose(cube_, poseXYZYaw(p.x(), p.y(), kTableTop + kHalf, yaw));
 }
 
-bool PandaLiftTask::successPredicate() const { return cube().translation().z() - kHalf > kTableTop + 0.04; }
+bool LiftTask::successPredicate() const { return cube().translation().z() - kHalf > kTableTop + 0.04; }
 
-double PandaLiftTask::yawOf(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
+double LiftTask::yawOf(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
 
-double PandaLiftTask::graspYawError() const {
+double LiftTask::graspYawError() const {
   return std::remainder(yawOf(cube().linear()) - yawOf(tcp().linear()), M_PI / 2);
 }
 
-Eigen::VectorXd PandaLiftTask::objectState() const {
+Eigen::VectorXd LiftTask::objectState() const {
   const Eigen::Isometry3d c = cube();
   const double yaw = yawOf(c.linear());
   Eigen::VectorXd s(10);
@@ -46,11 +48,11 @@ Eigen::VectorXd PandaLiftTask::objectState() const {
   return s;
 }
 
-Eigen::VectorXd PandaLiftTask::expertAction() {
+Eigen::VectorXd LiftTask::expertAction() {
   const Eigen::Isometry3d t = tcp();
   const Eigen::Vector3d tp = t.translation();
   const Eigen::Vector3d cp = cube().translation();
-  const double opening = robots_.robot(0).gripperOpening(*world_);
+  const double opening = gripperGap();
   // Orientation: the approach axis back to straight down, and the fingers turned onto the nearest
   // pair of cube faces at a rate sin(4 d) / 4 of the yaw difference d: equal to d near alignment,
   // smooth everywhere (the cube's four-fold symmetry used continuously).
