@@ -33,7 +33,7 @@ std::shared_ptr<BodyModel> load(const std::string& rel, bool fixed_base = true) 
 
 const std::vector<std::string> kAllUrdfs = {
     "robots/sawyer.urdf",           "robots/panda.urdf",
-    "robots/gripper.urdf",          "objects/table_metaworld.urdf",
+    "robots/gripper.urdf",          "robots/jaco.urdf",             "objects/table_metaworld.urdf",
     "objects/table_robosuite.urdf", "objects/cube.urdf",
     "objects/drawer.urdf",          "objects/kitchen_counter.urdf",
     "objects/kitchen_burners.urdf", "objects/kitchen_light.urdf",
@@ -390,6 +390,65 @@ TEST(Assets, PandaTcpForwardKinematics) {
   EXPECT_LT((world.translation() - expected.translation()).norm(), 1e-5) << world.translation().transpose();
   EXPECT_TRUE(world.linear().isApprox(expected.linear(), 1e-5));
   EXPECT_LT(expected.linear().col(2).z(), -0.99);
+}
+
+/// A rotation from a unit quaternion given as (w, x, y, z), MuJoCo's order.
+Eigen::Isometry3d bodyPose(double x, double y, double z, double qw, double qx, double qy, double qz) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(x, y, z);
+  t.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+  return t;
+}
+
+TEST(Assets, JacoNamesLimitsMassesAndHand) {
+  auto m = load("robots/jaco.urdf");
+  EXPECT_EQ(m->links[0].name, "jaco_link0");
+  expectLinks(*m, {"jaco_link0", "jaco_link1", "jaco_link2", "jaco_link3", "jaco_link4", "jaco_link5", "jaco_link6",
+                   "jaco_link7", "hand", "thumb", "index", "pinky", "tcp"});
+  // robosuite's Jaco: joint ranges (rad) and motor torque limits (N m).
+  const double c = 6.28319;
+  expectLimits(*m, {{"jaco_joint1", -c, c, 30.5},
+                    {"jaco_joint2", 0.820305, 5.46288, 30.5},
+                    {"jaco_joint3", -c, c, 30.5},
+                    {"jaco_joint4", 0.523599, 5.75959, 30.5},
+                    {"jaco_joint5", -c, c, 30.5},
+                    {"jaco_joint6", 1.13446, 5.14872, 6.8},
+                    {"jaco_joint7", -c, c, 6.8},
+                    {"thumb_joint", 0, 1.51, 4},
+                    {"index_joint", 0, 1.51, 2},
+                    {"pinky_joint", 0, 1.51, 2}});
+  EXPECT_NEAR(m->links[m->linkIndex("jaco_link2")].mass, 0.8447, 1e-9);
+  EXPECT_NEAR(m->links[m->linkIndex("hand")].mass, 0.99, 1e-9);
+  EXPECT_NEAR(totalMass(*m), 9.0914, 1e-3);
+}
+
+TEST(Assets, JacoTcpAtTheStartJoints) {
+  // robosuite's jaco/robot.xml body chain (position, quaternion wxyz; each joint about its body's z),
+  // right_hand turned pi about x, then the grip site 0.1775 along its z, at robosuite's init_qpos.
+  const double q[7] = {3.192, 3.680, -0.000, 1.170, 0.050, 3.760, 3.142};
+  const double h = 0.707107;
+  const Eigen::Isometry3d bodies[7] = {
+      bodyPose(0, 0, 0.15675, 0, 0, 1, 0),         bodyPose(0, 0.0016, -0.11875, 0, 0, -h, h),
+      bodyPose(0, -0.205, 0, h, -h, 0, 0),         bodyPose(0, 0, -0.205, 0, 0, h, h),
+      bodyPose(0, 0.2073, -0.0114, 0, 0, -h, h),   bodyPose(0, 0, -0.10375, 0, 0, h, h),
+      bodyPose(0, 0.10375, 0, 0, 0, -h, h)};
+  Eigen::Isometry3d expected = Eigen::Isometry3d::Identity();
+  for (int k = 0; k < 7; ++k) expected = expected * bodies[k] * Eigen::AngleAxisd(q[k], Eigen::Vector3d::UnitZ());
+  expected = expected * bodyPose(0, 0, 0, 0, 1, 0, 0) * bodyPose(0, 0, 0.1775, 1, 0, 0, 0);
+  auto m = load("robots/jaco.urdf");
+  auto scene = std::make_shared<Scene>();
+  BodySpec b;
+  b.name = "jaco";
+  b.model = m;
+  scene->bodies.push_back(b);
+  World world(scene);
+  for (int k = 0; k < 7; ++k) world.setJointPosition(0, m->linkIndex("jaco_link" + std::to_string(k + 1)), q[k]);
+  const Eigen::Isometry3d tcp = world.linkPose(0, m->linkIndex("tcp"));
+  EXPECT_LT((tcp.translation() - expected.translation()).norm(), 1e-5) << tcp.translation().transpose();
+  EXPECT_TRUE(tcp.linear().isApprox(expected.linear(), 1e-5));
+  // At the start the hand points down, 0.397 m in front of the base and 0.095 m above it.
+  EXPECT_LT((tcp.translation() - Eigen::Vector3d(0.3973, -0.0184, 0.0953)).norm(), 1e-3);
+  EXPECT_LT(tcp.linear().col(2).z(), -0.99);
 }
 
 // ------------------------------------------------------------------------------------------

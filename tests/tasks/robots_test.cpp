@@ -229,6 +229,56 @@ TEST(RobotDescription, ErrorsNameTheFileAndTheProblem) {
   EXPECT_THROW(Robot(scene, rc), std::runtime_error);  // the arm has 7 joints
 }
 
+TEST(RobotDescription, JacoHasThreeFingersOneGripperCommandAndAGapTable) {
+  const RobotDescription d = loadRobotDescription(assetPath("robots/jaco.yaml"));
+  EXPECT_EQ(d.hand_root, "hand");
+  ASSERT_EQ(d.fingers.size(), 3u);
+  EXPECT_EQ(d.fingers[0].link, "thumb");
+  EXPECT_EQ(d.fingers[2].link, "pinky");
+  ASSERT_GE(d.gap.size(), 2u);
+  for (size_t i = 1; i < d.gap.size(); ++i) {
+    EXPECT_GT(d.gap[i].first, d.gap[i - 1].first);
+    EXPECT_GT(d.gap[i].second, d.gap[i - 1].second);  // a wider opening is a wider gap
+  }
+  auto scene = std::make_shared<Scene>();
+  RobotConfig rc;
+  rc.name = "jaco";
+  rc.description = assetPath("robots/jaco.yaml");
+  rc.home = armAtTable(RoboSuiteRobot::Jaco).home;
+  const Robot robot(*scene, rc);
+  EXPECT_EQ(robot.armSize(), 7);
+  EXPECT_EQ(robot.fingerCount(), 3);
+  EXPECT_EQ(scene->bodies[robot.body()].actuators.size(), 10u);
+  World world(scene);
+  robot.resetArm(world, rc.home);
+  // Open: every finger at 0, the opening 3 x 1.2 rad, the gap the table's last row.
+  EXPECT_NEAR(robot.gripperOpening(world), 3.6, 1e-12);
+  EXPECT_NEAR(robot.gripperGap(world), d.gap.back().second, 1e-12);
+  // One command drives the three knuckle servos; between rows the gap is interpolated.
+  robot.commandGripper(world, 0.0);
+  for (int f = 0; f < 3; ++f) EXPECT_NEAR(world.actuatorTarget(robot.body(), robot.fingerActuator(f)), 0.6, 1e-12);
+  robot.resetFingers(world, Eigen::Vector3d(0.65, 0.65, 0.65));
+  const double opening = robot.gripperOpening(world);
+  size_t i = 1;
+  while (d.gap[i].first < opening) ++i;
+  const double t = (opening - d.gap[i - 1].first) / (d.gap[i].first - d.gap[i - 1].first);
+  EXPECT_NEAR(robot.gripperGap(world), d.gap[i - 1].second + t * (d.gap[i].second - d.gap[i - 1].second), 1e-12);
+  // A gap table must have two rows at least, with openings increasing.
+  const auto error = [](const std::string& name, const std::string& gap) {
+    const std::string path = writeDescription(name, "urdf: x.urdf\ngrasp_frame: tcp\nhand:\n  root: g\n  fingers: []\n  gap: " + gap + "\n");
+    try {
+      loadRobotDescription(path);
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("gap1.yaml", "[[0, 0.01]]").find("at least two"), std::string::npos);
+  EXPECT_NE(error("gap2.yaml", "[[0, 0.01], [0, 0.02]]").find("openings must increase"), std::string::npos);
+  EXPECT_NE(error("gap3.yaml", "[[0, 0.01], [1, x]]").find("hand.gap[1]"), std::string::npos);
+}
+
 TEST(RobotDescription, HandWithOneFingerGetsOneServoAndOneGripperEntry) {
   // The Panda URDF with only its left finger actuated: 7 + 1 servos, the slice follows the arm.
   const std::string path = writeDescription(

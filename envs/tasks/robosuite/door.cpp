@@ -10,8 +10,9 @@
 namespace mb {
 
 namespace {
+// robosuite/jaco-door (DoorTask(RoboSuiteRobot::Jaco)) is not registered: its expert is below the
+// rule's 98 % (docs/robosuite.md).
 const TaskRegistration kPanda("robosuite/panda-door", [] { return std::make_unique<DoorTask>(RoboSuiteRobot::Panda); });
-const TaskRegistration kJaco("robosuite/jaco-door", [] { return std::make_unique<DoorTask>(RoboSuiteRobot::Jaco); });
 
 // robosuite's door table: 0.8 x 0.3 x 0.05, its top centre at (-0.2, -0.35, 0.8).
 const Eigen::Vector3d kTableOffset(-0.2, -0.35, 0.8);
@@ -40,6 +41,14 @@ DoorTask::DoorTask(RoboSuiteRobot robot)
   latch_link_ = door.model->linkIndex("latch");
   // robosuite's latch spring (stiffness 1 N m/rad towards 0) as a servo to 0 limited to 1 N m.
   door.actuators.push_back({latch_link_, 1.0, 0.2, 1.0});
+  // The Jaco's open hand is 12 cm wide and splays its fingertips: it comes in half closed (a 7 cm gap).
+  approach_grip_ = robot == RoboSuiteRobot::Jaco ? -0.45 : kGripOpen;
+  // Its weaker servos lag further behind their targets: at the Panda's gain 0.6 it bounced about the
+  // handle's axis.
+  approach_gain_ = robot == RoboSuiteRobot::Jaco ? 0.4 : 0.6;
+  // Its fingers close further out along the handle than the Panda's pads (the tips lead the tcp),
+  // so it closes nearer the grasp point: from 1.5 to 0.4 cm instead of 2.5 to 1 cm.
+  close_band_ = robot == RoboSuiteRobot::Jaco ? Eigen::Vector2d(0.004, 0.015) : Eigen::Vector2d(0.01, 0.025);
   info_.cameras = {"agentview"};
   finalizeRoboSuite({doorAgentView()});
 }
@@ -112,8 +121,8 @@ Eigen::VectorXd DoorTask::expertAction() {
   // comes from 2.5 to 1 cm of the grasp point (a band wider than the 5 mm an action's noise moves it).
   const Eigen::Vector3d target = approachPoint(t.translation(), g, -out, 0.08, 0.005, 0.03);
   const double from_grasp = (t.translation() - g).norm();
-  const double grip = 1 - 2 * smoothstep(0.01, 0.025, from_grasp);
-  return expertMove(target, turn_to_grasp, 0.6, grip, 0.6);
+  const double grip = 1 - (1 - approach_grip_) * smoothstep(close_band_[0], close_band_[1], from_grasp);
+  return expertMove(target, turn_to_grasp, approach_gain_, grip, 0.6);
 }
 
 }  // namespace mb

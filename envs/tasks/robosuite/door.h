@@ -31,6 +31,9 @@ class DoorTask : public RoboSuiteTask {
   Eigen::Matrix3d graspRotation() const;
 
   int door_ = -1, frame_ = -1, hinge_link_ = -1, latch_link_ = -1;
+  double approach_grip_ = -1;  ///< gripper effort while approaching the handle (-1: fully open)
+  double approach_gain_ = 0.6;  ///< proportional gain of the approach to the handle
+  Eigen::Vector2d close_band_{0.01, 0.025};  ///< the gripper closes as the tcp comes from [1] to [0] m of the grasp point
   static constexpr double kGraspDepth = 0.07;  ///< m from the latch axis origin, out along the handle
   static constexpr double kBaseRadius = 0.025;  ///< m, the handle base cylinder
 };
