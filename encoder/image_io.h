@@ -4,6 +4,8 @@
 
 #include "encoder/encoder.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,22 @@ Images loadImageFiles(const std::vector<std::string>& files, int size = 0);
 /// Resizes every image to size x size (area filter when shrinking, bilinear when growing); returns
 /// a copy even when the size already matches.
 Images resizeImages(const ImagesView& images, int size);
+
+/// Calls `fn(begin, chunk)` for consecutive chunks of at most `batch` (>= 1) images of `images`,
+/// `begin` the index of the chunk's first image, each chunk resized to size x size as resizeImages
+/// does unless it already is; `chunk` is valid during the call only. How the encoders batch their input.
+template <class Fn>
+void forEachInputBatch(const ImagesView& images, std::int64_t batch, int size, Fn&& fn) {
+  for (std::int64_t begin = 0; begin < images.count; begin += batch) {
+    ImagesView chunk = images.slice(begin, std::min<std::int64_t>(batch, images.count - begin));
+    Images resized;
+    if (chunk.height != size || chunk.width != size) {
+      resized = resizeImages(chunk, size);
+      chunk = resized.view();
+    }
+    fn(begin, chunk);
+  }
+}
 
 /// Reads the first `count` size x size RGB images stored raw (uint8, N x H x W x 3 as Images holds
 /// them, no header) in `path`, a regular file of a whole number of at least `count` such images;

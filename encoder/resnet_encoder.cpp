@@ -174,14 +174,7 @@ class ResNetEncoder final : public Encoder {
     out.dim = embeddingSize();
     out.values.resize(static_cast<std::size_t>(out.rows * out.dim));
     setCpuThreads(opts_.threads);
-    for (std::int64_t begin = 0; begin < images.count; begin += opts_.batch_size) {
-      const std::int64_t n = std::min<std::int64_t>(opts_.batch_size, images.count - begin);
-      ImagesView chunk = images.slice(begin, n);
-      Images resized;
-      if (chunk.height != input_size_ || chunk.width != input_size_) {
-        resized = resizeImages(chunk, input_size_);
-        chunk = resized.view();
-      }
+    forEachInputBatch(images, opts_.batch_size, input_size_, [&](std::int64_t begin, const ImagesView& chunk) {
       float* dst = out.values.data() + begin * out.dim;
       if (engine_) {
         engine_->forward(chunk, dst, opts_.threads);
@@ -193,7 +186,7 @@ class ResNetEncoder final : public Encoder {
           throw std::runtime_error("encoder " + name_ + " (" + backend_ + "): " + what.substr(0, what.find('\n')));
         }
       }
-    }
+    });
     for (std::size_t i = 0; i < out.values.size(); ++i)
       if (!std::isfinite(out.values[i]))
         throw std::runtime_error("encoder " + name_ + " (" + backend_ + "): feature " +

@@ -106,14 +106,8 @@ class TorchScriptEncoder final : public Encoder {
     out.values.resize(static_cast<std::size_t>(out.rows * out.dim));
     setCpuThreads(opts_.threads);
     const int s = opts_.input_size;
-    for (std::int64_t begin = 0; begin < images.count; begin += opts_.batch_size) {
-      const std::int64_t n = std::min<std::int64_t>(opts_.batch_size, images.count - begin);
-      ImagesView chunk = images.slice(begin, n);
-      Images resized;
-      if (chunk.height != s || chunk.width != s) {
-        resized = resizeImages(chunk, s);
-        chunk = resized.view();
-      }
+    forEachInputBatch(images, opts_.batch_size, s, [&](std::int64_t begin, const ImagesView& chunk) {
+      const std::int64_t n = chunk.count;
       const torch::Tensor x = torch::from_blob(const_cast<std::uint8_t*>(chunk.data), {chunk.count, s, s, 3}, torch::kUInt8)
                                   .permute({0, 3, 1, 2})
                                   .to(torch::kFloat32)
@@ -121,7 +115,7 @@ class TorchScriptEncoder final : public Encoder {
                                   .contiguous();
       const torch::Tensor y = run(x, n);
       std::memcpy(out.values.data() + begin * dim_, y.data_ptr<float>(), static_cast<std::size_t>(y.numel()) * sizeof(float));
-    }
+    });
     return out;
   }
 
