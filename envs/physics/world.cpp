@@ -73,6 +73,14 @@ std::unique_ptr<btCollisionShape> makeShape(const Geometry& g) {
   return nullptr;
 }
 
+/// Work arrays of addGravityCompensation, kept between sub-steps so that they are not reallocated.
+struct GravityScratch {
+  std::vector<double> jac, tau;
+  btAlignedObjectArray<btScalar> r;
+  btAlignedObjectArray<btVector3> v;
+  btAlignedObjectArray<btMatrix3x3> m;
+};
+
 }  // namespace
 
 /// Bullet objects of one build; destroyed and rebuilt by setState.
@@ -93,6 +101,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<std::unique_ptr<btMultiBody>> multibodies;
   std::vector<Body> bodies;
+  GravityScratch gravity_scratch;
   double time = 0;
 
   ~Impl() {
@@ -239,22 +248,19 @@ namespace {
 /// at the current joint positions: tau = sum over links of m g J_z^T, J_z the row of the link's
 /// centre of mass's vertical velocity (world frame, z up) in the joint velocities. Bullet's
 /// inverse dynamics library would compute it too, but Debian ships its headers incomplete.
-void addGravityCompensation(btMultiBody* mb, double gravity, std::vector<double>& jac, std::vector<double>& tau) {
+void addGravityCompensation(btMultiBody* mb, double gravity, GravityScratch& g) {
   const int dofs = mb->getNumDofs();
-  jac.assign(6 + dofs, 0.0);
-  tau.assign(dofs, 0.0);
-  btAlignedObjectArray<btScalar> scratch_r;
-  btAlignedObjectArray<btVector3> scratch_v;
-  btAlignedObjectArray<btMatrix3x3> scratch_m;
+  g.jac.assign(6 + dofs, 0.0);
+  g.tau.assign(dofs, 0.0);
   for (int i = 0; i < mb->getNumLinks(); ++i) {
     const double mass = mb->getLinkMass(i);
     if (!(mass > 0)) continue;
     const btVector3 com = mb->localPosToWorld(i, btVector3(0, 0, 0));  // link frames sit at the centre of mass
-    mb->fillContactJacobianMultiDof(i, com, btVector3(0, 0, 1), jac.data(), scratch_r, scratch_v, scratch_m);
-    for (int k = 0; k < dofs; ++k) tau[k] += mass * gravity * jac[6 + k];
+    mb->fillContactJacobianMultiDof(i, com, btVector3(0, 0, 1), g.jac.data(), g.r, g.v, g.m);
+    for (int k = 0; k < dofs; ++k) g.tau[k] += mass * gravity * g.jac[6 + k];
   }
   for (int i = 0; i < mb->getNumLinks(); ++i)
-    for (int d = 0; d < mb->getLink(i).m_dofCount; ++d) mb->addJointTorqueMultiDof(i, d, tau[mb->getLink(i).m_dofOffset + d]);
+    for (int d = 0; d < mb->getLink(i).m_dofCount; ++d) mb->addJointTorqueMultiDof(i, d, g.tau[mb->getLink(i).m_dofOffset + d]);
 }
 
 }  // namespace
@@ -262,7 +268,6 @@ void addGravityCompensation(btMultiBody* mb, double gravity, std::vector<double>
 void World::step(int substeps) {
   Impl& w = *impl_;
   const double dt = scene_->timestep;
-  std::vector<double> jac, tau;
   for (int s = 0; s < substeps; ++s) {
     for (size_t bi = 0; bi < w.bodies.size(); ++bi) {
       const BodySpec& spec = scene_->bodies[bi];
@@ -271,7 +276,7 @@ void World::step(int substeps) {
         const double damping = spec.model->links[link].damping;
         if (damping > 0) mb->addJointTorque(link - 1, -damping * mb->getJointVel(link - 1));
       }
-      if (spec.gravity_compensation) addGravityCompensation(mb, scene_->gravity, jac, tau);
+      if (spec.gravity_compensation) addGravityCompensation(mb, scene_->gravity, w.gravity_scratch);
     }
     w.world->stepSimulation(dt, 0, dt);
     w.time += dt;
