@@ -2,6 +2,7 @@
 
 #include "bench/command.h"
 
+#include <cstdlib>
 #include <iostream>
 #include <vector>
 
@@ -17,6 +18,11 @@ CommandRegistration::CommandRegistration(std::function<void(CLI::App&)> add) { r
 }  // namespace mb::bench
 
 int main(int argc, char** argv) {
+  // GNU OpenMP (libtorch's threads) spins between parallel regions unless told otherwise; on a
+  // machine whose cores are shared that spinning took the work's time (docs/encoders.md). It reads
+  // the variable when it is loaded, before main, so this reaches the bench processes this one starts
+  // (the local launcher's cells); tools/run-default and tools/test export it for the first.
+  ::setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
   CLI::App app{"bench: a benchmark of frozen visual encoders for robot manipulation"};
   app.require_subcommand(1);
   for (auto& add : mb::bench::registry()) add(app);
