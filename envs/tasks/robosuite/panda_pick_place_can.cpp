@@ -2,6 +2,7 @@
 
 #include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
+#include "envs/tasks/registry.h"
 #include "envs/tasks/samplers.h"
 
 #include <algorithm>
@@ -10,9 +11,8 @@
 namespace mb {
 
 namespace {
-// Not registered (no TaskRegistration): the privileged-state upper bound is below the 90 % rule
-// (docs/robosuite.md, docs/validity.md), so the task would rank nothing. To measure it, register
-// it here as panda_lift.cpp does.
+const TaskRegistration kRegistration("robosuite/panda-pick-place-can",
+                                     [] { return std::make_unique<PandaPickPlaceCanTask>(); });
 
 // robosuite's bins (bins_arena.xml, pick_place.py): bin1 (source) at (0.1, -0.25, 0.8), bin2
 // (target) at (0.1, 0.28, 0.8); floors 0.04 thick centred there (tops at 0.82), walls up to 0.9.
@@ -30,6 +30,11 @@ const Eigen::Vector3d kCompartmentCentre(0.1975, 0.4025, kFloorTop);
 // the carry height); this point is 0.812 m from it.
 const Eigen::Vector2d kDropPoint(0.175, 0.35);
 constexpr double kCarry = 0.98;  ///< m, tcp height while carrying: the can's bottom about 4 cm over the walls
+// The gripper's command while it carries the can: an opening target of 4 cm, 1 cm inside the
+// 5 cm can, which holds it. The fingers let go where the command passes -0.25 (a 5 cm target),
+// so a command halfway between carrying and open (-1) already lets go: a cloned policy that
+// hesitates over the compartment releases the can (closed, 1, as before revision 5, it held it).
+constexpr double kCarryGrip = 0.0;
 
 // robosuite's "bins" robot offset: base at (-0.5, -0.1), root height 0.912.
 RoboSuiteArm pandaAtBins() {
@@ -63,7 +68,7 @@ PandaPickPlaceCanTask::PandaPickPlaceCanTask()
   building_->bodies[can_].rolling_friction = 0.1;
   info_.cameras = {"agentview"};
   finalizeRoboSuite({binsAgentView()});
-  info_.revision = 4;  // 4: the release ramp of docs/robosuite.md (demos cached before differ)
+  info_.revision = 5;  // 5: carried at a half-closed command (docs/robosuite.md; demos cached before differ)
 }
 
 void PandaPickPlaceCanTask::resetTask(std::mt19937_64& rng) {
@@ -110,16 +115,16 @@ Eigen::VectorXd PandaPickPlaceCanTask::expertAction() {
     // Up out of the source bin first (the move towards the drop point grows as the can's bottom
     // clears the walls), then over to the drop point at the carry height. The move along y is
     // capped at a 10 cm lead, so x lines up first and every carry ends along +y on the same line.
-    // The gripper's command ramps from closed to open as the can's centre passes y 0.28 .. 0.36
-    // (over two policy steps of the carry), crossing the can's width (-0.25) at y 0.327, 1.2 cm
-    // clear of the y divider, with its centre past x 0.115 .. 0.125 (over its compartment), so
-    // that an overshoot opens it too.
+    // The gripper's command ramps from carrying (kCarryGrip) to open as the can's centre passes
+    // y 0.305 .. 0.37 (about two policy steps of the carry), crossing the can's width (-0.25) at
+    // y 0.326, 1.1 cm clear of the y divider, with its centre past x 0.115 .. 0.125 (over its
+    // compartment), so that an overshoot opens it too.
     const double clear = smoothstep(kWallTop + 0.005, kWallTop + 0.03, cp.z() - kHalfHeight);
     Eigen::Vector2d to_drop = kDropPoint - tp.head<2>();
     to_drop.y() = std::min(to_drop.y(), 0.1);
     const Eigen::Vector2d xy = tp.head<2>() + clear * to_drop;
-    const double release = smoothstep(0.28, 0.36, cp.y()) * smoothstep(0.115, 0.125, cp.x());
-    return expertMove({xy.x(), xy.y(), kCarry}, tilt, 0.35, 1 - 2 * release, 0.5);
+    const double release = smoothstep(0.305, 0.37, cp.y()) * smoothstep(0.115, 0.125, cp.x());
+    return expertMove({xy.x(), xy.y(), kCarry}, tilt, 0.35, kCarryGrip - (kCarryGrip - kGripOpen) * release, 0.5);
   }
   // Let go over the compartment (or the can already in it): open and rise to the carry height.
   if (inCompartment(cp, -0.02)) return expertMove({tp.x(), tp.y(), kCarry}, tilt, 0.5, kGripOpen, 0.5);
