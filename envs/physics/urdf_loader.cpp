@@ -79,7 +79,7 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& geom, const urdf::Pose& origi
 /// UTF-8 sequence of `text` (a lead byte whose continuation bytes are missing, a stray continuation
 /// byte, 0xC0/0xC1 or 0xF5-0xFF). TinyXML, urdfdom's parser, steps over a multi-byte sequence by its
 /// lead byte's length without looking for the end of the text, so a truncated sequence at the end
-/// makes it read past its buffer (found by tests/fuzz/urdf_fuzz); a NUL would silently end the text.
+/// makes it read past its buffer (found by tests/fuzz/urdf_fuzz.cpp); a NUL would silently end the text.
 void requireUtf8(const std::string& text, const std::string& path) {
   const auto fail = [&](std::size_t at, const std::string& what) {
     throw std::runtime_error(path + ": invalid URDF: " + what + " at byte " + std::to_string(at));
