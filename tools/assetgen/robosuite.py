@@ -22,6 +22,9 @@ BIN_SOURCE = (0.78, 0.64, 0.45, 1.0)   # light wood source bin
 BIN_TARGET = (0.42, 0.28, 0.17, 1.0)   # dark wood target bin
 BIN_LEG = (0.70, 0.70, 0.72, 1.0)      # steel legs
 CAN_RED = (0.80, 0.08, 0.10, 1.0)      # red can
+NUT_BRASS = (0.85, 0.68, 0.18, 1.0)    # square nut
+PEG_SQUARE = (0.30, 0.30, 0.34, 1.0)   # dark steel square peg
+PEG_ROUND = (0.62, 0.62, 0.66, 1.0)    # light steel round peg
 
 
 def make_cube():
@@ -191,6 +194,56 @@ Frame: at the cylinder's centre, z along its axis.""" % num(mass))
     return robot
 
 
+PEGS_TABLE_TOP = 0.82   # robosuite's PegsArena table offset (v1.4.1 hard-codes it)
+PEG1 = (0.23, 0.1, 0.85)    # robosuite's pegs_arena.xml peg1 (square) and peg2 (round), world
+PEG2 = (0.23, -0.1, 0.85)
+
+
+def make_pegs_table():
+    """robosuite's PegsArena: the 0.8 x 0.8 table with its top at z 0.82 and the two fixed pegs."""
+    robot = make_table("table_robosuite_pegs", (0.8, 0.8), 0.05, -PEGS_TABLE_TOP, 0.05, "")
+    square = robot.material("peg_square", PEG_SQUARE)
+    round_ = robot.material("peg_round", PEG_ROUND)
+    link = robot.links[0]
+    # pegs_arena.xml: peg1 box half (0.016, 0.016, 0.1), peg2 cylinder radius 0.02, half length 0.1,
+    # both centred at z 0.85 (from 0.75, inside the table, to 0.95); here in the table top's frame.
+    pegs = [(box((0.032, 0.032, 0.2), (PEG1[0], PEG1[1], PEG1[2] - PEGS_TABLE_TOP)), square),
+            (cyl(0.02, 0.2, (PEG2[0], PEG2[1], PEG2[2] - PEGS_TABLE_TOP)), round_)]
+    link.visuals += [Geom(g.kind, g.dims, g.xyz, g.rpy, mat) for g, mat in pegs]
+    link.collisions += [Geom(g.kind, g.dims, g.xyz, g.rpy) for g, _ in pegs]
+    robot.comment = """\
+RoboSuite-style pegs arena (static), robosuite's pegs_arena.xml on its TableArena.
+Frame: origin at the centre of the table's top surface (world (0, 0, %s)), z up. Top 0.8 (x) x
+  0.8 (y) x 0.05; four legs 0.05 x 0.05 down to z -%s (the floor).
+Pegs (fixed, 0.2 high, centred 0.03 above the top: from 0.07 inside the table to 0.13 above it):
+  square peg 0.032 x 0.032 at (%s, %s) (dark steel); round peg radius 0.02 at (%s, %s)
+  (light steel).""" % (num(PEGS_TABLE_TOP), num(PEGS_TABLE_TOP), num(PEG1[0]), num(PEG1[1]), num(PEG2[0]),
+                        num(PEG2[1]))
+    return robot
+
+
+def make_square_nut():
+    """robosuite's square nut (square-nut.xml): four bars around a 0.0455 m square opening and a
+    handle along +x, all 0.02 thick, density 100."""
+    robot = Robot("square_nut", "")
+    mat = robot.material("nut_brass", NUT_BRASS)
+    # robosuite's boxes (half sizes): bars half (0.0105, 0.04375) at x +-0.03325, bars half
+    # (0.03125, 0.0105) at y +-0.03325, handle half (0.02525, 0.015875) at x 0.054; half z 0.01.
+    parts = [box((0.021, 0.0875, 0.02), (0.03325, 0, 0)), box((0.021, 0.0875, 0.02), (-0.03325, 0, 0)),
+             box((0.0625, 0.021, 0.02), (0, 0.03325, 0)), box((0.0625, 0.021, 0.02), (0, -0.03325, 0)),
+             box((0.0505, 0.03175, 0.02), (0.054, 0, 0))]
+    # MuJoCo gives each geom its density's mass, so the handle's overlap with the bar counts twice
+    # there too.
+    mass = sum(p.volume() for p in parts) * 100.0
+    robot.link(Link("square_nut", mass, [box(p.dims, p.xyz, mat=mat) for p in parts], parts))
+    robot.comment = """\
+RoboSuite-style square nut (robosuite's square-nut.xml): floating, four bars 0.021 wide around a
+0.0455 x 0.0455 square opening (outer 0.0875 x 0.0875) and a handle 0.0505 x 0.03175 centred
+0.054 out along +x, all 0.02 thick; density 100 kg/m^3 (mass %s kg), brass.
+Frame: robosuite's nut body: at the opening's centre, mid-thickness, the handle along +x, z up.""" % num(mass)
+    return robot
+
+
 def robosuite_objects():
     """{relative path under assets/: Robot} of every RoboSuite-style task object made here."""
     return {
@@ -209,4 +262,6 @@ Frame: origin at the centre of the top surface, z up. Top 0.8 (x) x 0.3 (y) x 0.
         "objects/hole_plate.urdf": make_hole_plate(),
         "objects/bins_robosuite.urdf": make_bins(),
         "objects/can.urdf": make_can(),
+        "objects/table_robosuite_pegs.urdf": make_pegs_table(),
+        "objects/square_nut.urdf": make_square_nut(),
     }
