@@ -108,6 +108,24 @@ double Robot::gripperGap(const World& world) const {
   return table.back().second;
 }
 
+double Robot::effortForGap(double gap) const {
+  double opening = gap;
+  const auto& table = description_.gap;
+  if (!table.empty()) {
+    opening = gap <= table.front().second ? table.front().first : table.back().first;
+    for (size_t i = 1; i < table.size(); ++i)
+      if (gap >= table[i - 1].second && gap <= table[i].second) {
+        const double t = (gap - table[i - 1].second) / (table[i].second - table[i - 1].second);
+        opening = table[i - 1].first + t * (table[i].first - table[i - 1].first);
+        break;
+      }
+  }
+  // commandGripper puts every finger (1 - effort) / 2 of its travel from closed: the opening is that
+  // fraction of the summed travels.
+  const double travel = (fingers_open_ - fingers_closed_).cwiseAbs().sum();
+  return std::clamp(1 - 2 * opening / travel, -1.0, 1.0);
+}
+
 void Robot::resetArm(World& world, const Eigen::VectorXd& q) const {
   for (int k = 0; k < armSize(); ++k) {
     world.setJointPosition(body_, chain_->jointLinks()[k], q[k]);

@@ -67,6 +67,10 @@ class Robot {
   /// at gripperOpening (linear between its rows, held at its first and last), or the opening itself
   /// where the description has no table (the two-finger gripper's opening is its gap).
   double gripperGap(const World& world) const;
+  /// The gripper effort (commandGripper) whose finger targets give the gap `gap` (m): the inverse
+  /// of the gap table (or of the opening without one), every finger at the same fraction of its
+  /// travel; clipped to [-1, 1].
+  double effortForGap(double gap) const;
 
   /// Puts the arm at `q` at rest with its servos holding it, fingers open (for resets).
   void resetArm(World& world, const Eigen::VectorXd& q) const;

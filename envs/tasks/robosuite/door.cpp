@@ -29,6 +29,20 @@ Camera doorAgentView() {
 }
 }  // namespace
 
+DoorTask::Grasp DoorTask::jacoGrasp() {
+  Grasp g;  // on the base, as the Panda (the lever, 11 cm out, gave 43/50: docs/robosuite.md)
+  // The open hand is 12 cm wide and splays its fingertips: it comes in half closed (an 8.4 cm
+  // gap), and so holds while the gap is below the base's 5 cm + 0.8 cm.
+  g.approach_grip = -0.6;
+  g.hold_slack = 0.008;
+  // Its weaker servos lag further behind their targets: at the Panda's gain 0.6 it bounced about
+  // the handle.
+  g.approach_gain = 0.4;
+  // Its fingertips lead the tcp: it closes nearer the grasp point (1.5 to 0.4 cm, not 2.5 to 1).
+  g.close_band = Eigen::Vector2d(0.004, 0.015);
+  return g;
+}
+
 DoorTask::DoorTask(RoboSuiteRobot robot)
     : RoboSuiteTask("robosuite/" + roboSuiteRobotName(robot) + "-door", 80, RoboSuiteArena::Empty, {armAtTable(robot)}) {
   addAssetBody(*building_, "table", "objects/table_robosuite_door.urdf",
@@ -41,14 +55,7 @@ DoorTask::DoorTask(RoboSuiteRobot robot)
   latch_link_ = door.model->linkIndex("latch");
   // robosuite's latch spring (stiffness 1 N m/rad towards 0) as a servo to 0 limited to 1 N m.
   door.actuators.push_back({latch_link_, 1.0, 0.2, 1.0});
-  // The Jaco's open hand is 12 cm wide and splays its fingertips: it comes in half closed (a 7 cm gap).
-  approach_grip_ = robot == RoboSuiteRobot::Jaco ? -0.45 : kGripOpen;
-  // Its weaker servos lag further behind their targets: at the Panda's gain 0.6 it bounced about the
-  // handle's axis.
-  approach_gain_ = robot == RoboSuiteRobot::Jaco ? 0.4 : 0.6;
-  // Its fingers close further out along the handle than the Panda's pads (the tips lead the tcp),
-  // so it closes nearer the grasp point: from 1.5 to 0.4 cm instead of 2.5 to 1 cm.
-  close_band_ = robot == RoboSuiteRobot::Jaco ? Eigen::Vector2d(0.004, 0.015) : Eigen::Vector2d(0.01, 0.025);
+  if (robot == RoboSuiteRobot::Jaco) grasp_ = jacoGrasp();
   info_.cameras = {"agentview"};
   finalizeRoboSuite({doorAgentView()});
 }
@@ -66,9 +73,7 @@ void DoorTask::resetTask(std::mt19937_64& rng) {
 
 bool DoorTask::successPredicate() const { return hinge() > 0.3; }
 
-Eigen::Vector3d DoorTask::graspPoint() const {
-  return latchFrame() * Eigen::Vector3d(0, -kGraspDepth, 0);
-}
+Eigen::Vector3d DoorTask::graspPoint() const { return latchFrame() * grasp_.point; }
 
 Eigen::Matrix3d DoorTask::graspRotation() const {
   const Eigen::Matrix3d l = latchFrame().linear();
@@ -102,7 +107,7 @@ Eigen::VectorXd DoorTask::expertAction() {
   const double to_grasp = (t.translation() - g).norm();
   // Held while the fingers are closed on the base, the tcp within 6 cm of the grasp point (it may
   // slide out along the base as the door is pulled).
-  if (holding(opening, 2 * kBaseRadius, 0.012, to_grasp, 0.06)) {
+  if (holding(opening, grasp_.width, grasp_.hold_slack, to_grasp, 0.06)) {
     // Turn the handle up (about its axis, the hand rolling with it: the way the wrist's last joint
     // has room for) towards -1.4 rad, and pull out along the door's normal once the latch is free.
     const double free = smoothstep(0.9, 1.2, -latch());
@@ -121,8 +126,8 @@ Eigen::VectorXd DoorTask::expertAction() {
   // comes from 2.5 to 1 cm of the grasp point (a band wider than the 5 mm an action's noise moves it).
   const Eigen::Vector3d target = approachPoint(t.translation(), g, -out, 0.08, 0.005, 0.03);
   const double from_grasp = (t.translation() - g).norm();
-  const double grip = 1 - (1 - approach_grip_) * smoothstep(close_band_[0], close_band_[1], from_grasp);
-  return expertMove(target, turn_to_grasp, approach_gain_, grip, 0.6);
+  const double grip = 1 - (1 - grasp_.approach_grip) * smoothstep(grasp_.close_band[0], grasp_.close_band[1], from_grasp);
+  return expertMove(target, turn_to_grasp, grasp_.approach_gain, grip, 0.6);
 }
 
 }  // namespace mb

@@ -24,18 +24,27 @@ class DoorTask : public RoboSuiteTask {
   double latch() const { return world_->jointPosition(door_, latch_link_); }
   /// The latch frame (world): its y axis is the handle's axis, -y towards the robot side.
   Eigen::Isometry3d latchFrame() const { return world_->linkPose(door_, latch_link_); }
-  /// Where the tcp grasps the handle's base: on its axis, kGraspDepth out from the latch (world).
+  /// Where the tcp grasps the handle (grasp_.point, world).
   Eigen::Vector3d graspPoint() const;
   /// The grasp orientation (world): approach into the door along the handle axis, fingers
   /// closing across it along the latch's z axis.
   Eigen::Matrix3d graspRotation() const;
 
+  /// Where and how the expert grasps the handle: the Panda's two pads on the base, 7 cm out along
+  /// the handle from the latch axis (the defaults); the Jaco's three fingers there too, with its
+  /// own approach.
+  struct Grasp {
+    Eigen::Vector3d point{0, -0.07, 0};  ///< grasp point (m, latch frame)
+    double width = 0.05;                 ///< m, the part the fingers close on (the base's diameter)
+    double hold_slack = 0.012;           ///< m: holding while the gap is below width + this
+    double approach_grip = -1;           ///< gripper effort on the way in (-1: fully open)
+    double approach_gain = 0.6;          ///< proportional gain of the approach
+    Eigen::Vector2d close_band{0.01, 0.025};  ///< m: the gripper closes as the tcp comes from [1] to [0] of the grasp point
+  };
+  static Grasp jacoGrasp();
+
   int door_ = -1, frame_ = -1, hinge_link_ = -1, latch_link_ = -1;
-  double approach_grip_ = -1;  ///< gripper effort while approaching the handle (-1: fully open)
-  double approach_gain_ = 0.6;  ///< proportional gain of the approach to the handle
-  Eigen::Vector2d close_band_{0.01, 0.025};  ///< the gripper closes as the tcp comes from [1] to [0] m of the grasp point
-  static constexpr double kGraspDepth = 0.07;  ///< m from the latch axis origin, out along the handle
-  static constexpr double kBaseRadius = 0.025;  ///< m, the handle base cylinder
+  Grasp grasp_;
 };
 
 }  // namespace mb

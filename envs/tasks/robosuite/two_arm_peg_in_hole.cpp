@@ -1,4 +1,4 @@
-#include "envs/tasks/robosuite/panda_two_arm_peg_in_hole.h"
+#include "envs/tasks/robosuite/two_arm_peg_in_hole.h"
 
 #include "envs/tasks/expert.h"
 #include "envs/tasks/parts.h"
@@ -10,8 +10,10 @@
 namespace mb {
 
 namespace {
-const TaskRegistration kRegistration("robosuite/panda-two-arm-peg-in-hole",
-                                     [] { return std::make_unique<PandaTwoArmPegInHoleTask>(); });
+const TaskRegistration kPanda("robosuite/panda-two-arm-peg-in-hole",
+                             [] { return std::make_unique<TwoArmPegInHoleTask>(RoboSuiteRobot::Panda); });
+const TaskRegistration kJaco("robosuite/jaco-two-arm-peg-in-hole",
+                             [] { return std::make_unique<TwoArmPegInHoleTask>(RoboSuiteRobot::Jaco); });
 
 constexpr double kPegRadius = 0.0225;   ///< m, objects/peg.urdf
 constexpr double kPegCentre = 0.11;     ///< m from the peg arm's grasp frame along its z to the peg's centre
@@ -21,16 +23,21 @@ constexpr double kPlateHalf = 0.01;     ///< m, half the plate's thickness
 constexpr double kClearance = 0.04;     ///< m the expert keeps the peg's tip above the plate until over the hole
 constexpr double kJointNoise = 0.02;    ///< rad, robosuite's initial joint noise (Gaussian)
 
-/// Gripper effort that puts each finger `half_width` (m) from the middle (the Panda's 0.04 m
-/// travel per finger): the fingers rest on the welded object.
-double gripOn(double half_width) { return 1 - 2 * half_width / 0.04; }
+/// Gripper effort that puts each of the Panda's fingers `half_width` (m) from the middle (its 0.04 m
+/// travel per finger).
+double pandaGripOn(double half_width) { return 1 - 2 * half_width / 0.04; }
 
-/// Where the expert brings the hole (m, world): level, beside the hole arm's start.
-const Eigen::Vector3d kHoleGoal(0.10, 0.14, 0.90);
+/// Where the expert brings the hole (m, world): level, beside the hole arm's start (the Panda's),
+/// or between the two bases (the Jaco's: at y 0.14 the peg arm, hand down, stopped 5 cm short).
+Eigen::Vector3d holeGoal(RoboSuiteRobot robot) {
+  return robot == RoboSuiteRobot::Panda ? Eigen::Vector3d(0.10, 0.14, 0.90) : Eigen::Vector3d(0.10, 0.0, 0.90);
+}
 }  // namespace
 
-PandaTwoArmPegInHoleTask::PandaTwoArmPegInHoleTask()
-    : RoboSuiteTask("robosuite/panda-two-arm-peg-in-hole", 80, RoboSuiteArena::Empty, opposedPandas()) {
+TwoArmPegInHoleTask::TwoArmPegInHoleTask(RoboSuiteRobot robot)
+    : RoboSuiteTask("robosuite/" + roboSuiteRobotName(robot) + "-two-arm-peg-in-hole", 80, RoboSuiteArena::Empty,
+                    opposedArms(robot)),
+      robot_(robot) {
   // The peg along the grasp frame's z, from 2 cm behind it (between the finger pads) to 0.24 m
   // out; robosuite welds it to the hand flange, spanning 0 .. 0.26 m along the hand's z.
   Eigen::Isometry3d peg = Eigen::Isometry3d::Identity();
@@ -56,17 +63,21 @@ PandaTwoArmPegInHoleTask::PandaTwoArmPegInHoleTask()
   // the plate's normal (grasp y) is vertical: the plate level, the hand pointing along world -x
   // (towards the camera's side, so that agentview does not see it behind the peg arm's hand).
   const Eigen::Matrix3d home1 = (r1.config().base_pose * r1.chain().forward(r1.config().home)).linear();
-  const Eigen::Matrix3d turned = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()) * home1;
+  // The Jaco turns the other way, its hand pointing along +x on the plate's far side (behind the peg
+  // arm's hand in agentview): turned towards -x its hole arm got stuck short of the goal.
+  const double turn = robot == RoboSuiteRobot::Panda ? M_PI / 2 : -M_PI / 2;
+  const Eigen::Matrix3d turned = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY()) * home1;
   const Eigen::Vector3d vertical = std::copysign(1.0, turned.col(1).z()) * Eigen::Vector3d::UnitZ();
   hole_arm_goal_.linear() = Eigen::Quaterniond::FromTwoVectors(turned.col(1), vertical) * turned;
-  hole_arm_goal_.translation() = kHoleGoal - kPlateCentre * hole_arm_goal_.linear().col(2);
+  hole_goal_ = holeGoal(robot);
+  hole_arm_goal_.translation() = hole_goal_ - kPlateCentre * hole_arm_goal_.linear().col(2);
 
   info_.cameras = {"agentview"};
   info_.revision = 1;
   finalizeRoboSuite({roboSuiteTwoArmAgentView()});
 }
 
-void PandaTwoArmPegInHoleTask::resetTask(std::mt19937_64& rng) {
+void TwoArmPegInHoleTask::resetTask(std::mt19937_64& rng) {
   // robosuite's start: each arm at its home with Gaussian noise of 0.02 rad on every joint; the
   // fingers on the welded peg and plate.
   for (int i = 0; i < robots_.size(); ++i) {
@@ -75,23 +86,33 @@ void PandaTwoArmPegInHoleTask::resetTask(std::mt19937_64& rng) {
     for (Eigen::Index k = 0; k < q.size(); ++k) q[k] += kJointNoise * sampleNormal(rng);
     r.resetArm(*world_, q);
     const double half = i == 0 ? kPegRadius : kPlateHalf;
-    r.resetFingers(*world_, Eigen::VectorXd::Constant(r.fingerCount(), half));
+    if (robot_ == RoboSuiteRobot::Panda) {
+      r.resetFingers(*world_, Eigen::VectorXd::Constant(r.fingerCount(), half));
+    } else {
+      const double e = gripOn(i, 2 * half);
+      r.resetFingers(*world_, r.fingersClosed() + (r.fingersOpen() - r.fingersClosed()) * 0.5 * (1 - e));
+    }
   }
 }
 
-PandaTwoArmPegInHoleTask::Alignment PandaTwoArmPegInHoleTask::alignment() const {
+double TwoArmPegInHoleTask::gripOn(int arm, double width) const {
+  if (robot_ == RoboSuiteRobot::Panda) return pandaGripOn(width / 2);
+  return robots_.robot(arm).effortForGap(width);
+}
+
+TwoArmPegInHoleTask::Alignment TwoArmPegInHoleTask::alignment() const {
   const Eigen::Isometry3d p = peg();
   const Eigen::Vector3d v = p.linear().col(2);
   const Eigen::Vector3d rel = holeCentre() - p.translation();
   return {rel.dot(v), v.cross(rel).norm(), std::abs(plate().linear().col(2).dot(v))};
 }
 
-bool PandaTwoArmPegInHoleTask::successPredicate() const {
+bool TwoArmPegInHoleTask::successPredicate() const {
   const Alignment a = alignment();
   return a.d < 0.06 && a.t >= -0.12 && a.t <= 0.14 && a.cos > 0.95;
 }
 
-Eigen::VectorXd PandaTwoArmPegInHoleTask::objectState() const {
+Eigen::VectorXd TwoArmPegInHoleTask::objectState() const {
   const Eigen::Isometry3d p = peg(), h = plate();
   const Eigen::Vector3d c = holeCentre();
   const Alignment a = alignment();
@@ -107,13 +128,13 @@ Eigen::VectorXd PandaTwoArmPegInHoleTask::objectState() const {
   return s;
 }
 
-Eigen::VectorXd PandaTwoArmPegInHoleTask::expertAction() {
+Eigen::VectorXd TwoArmPegInHoleTask::expertAction() {
   // The hole arm: to its goal, the plate turning level. Gains above 0.4 set the arm with the plate
   // oscillating (the servos lag a step behind their targets).
   const Eigen::Isometry3d t1 = tcp(1);
   const Eigen::AngleAxisd e1(hole_arm_goal_.linear() * t1.linear().transpose());
   Eigen::VectorXd a(14);
-  a.tail<7>() = expertMove(hole_arm_goal_.translation(), e1.angle() * e1.axis(), 0.4, gripOn(kPlateHalf), 0.6, 1);
+  a.tail<7>() = expertMove(hole_arm_goal_.translation(), e1.angle() * e1.axis(), 0.4, gripOn(1, 2 * kPlateHalf), 0.6, 1);
 
   // The peg arm: keep the peg pointing down; wait at the height it will pass over the plate
   // until the hole is level and in place, then over the hole (once the tip clears the plate) and
@@ -123,12 +144,12 @@ Eigen::VectorXd PandaTwoArmPegInHoleTask::expertAction() {
   const Eigen::AngleAxisd e0(peg_arm_rotation_ * t0.linear().transpose());
   const Eigen::Isometry3d h = plate();
   const double level = smoothstep(0.85, 0.97, std::abs(h.linear().col(2).z()));
-  const double placed = 1 - smoothstep(0.02, 0.06, (h.translation() - kHoleGoal).norm());
+  const double placed = 1 - smoothstep(0.02, 0.06, (h.translation() - hole_goal_).norm());
   const double ready = level * placed;
   // Above: the tip kClearance over the plate; inserted: the peg's centre at the hole's centre.
   const double standoff = kPegTip - kPegCentre + kPlateHalf + kClearance;
   const double lateral = (p0 - h.translation()).head<2>().norm();
-  const double wait_z = kHoleGoal.z() + kPegCentre + standoff;
+  const double wait_z = hole_goal_.z() + kPegCentre + standoff;
   const double over_z = h.translation().z() + kPegCentre + standoff * funnelHeight(lateral, 1.0, 0.005, 0.03);
   const double tip_clear = smoothstep(0.005, 0.025, p0.z() - kPegTip - h.translation().z() - kPlateHalf);
   const double in_column = 1 - smoothstep(0.01, 0.03, lateral);
@@ -136,7 +157,7 @@ Eigen::VectorXd PandaTwoArmPegInHoleTask::expertAction() {
   Eigen::Vector3d target;
   target.head<2>() = p0.head<2>() + across * (h.translation().head<2>() - p0.head<2>());
   target.z() = wait_z + ready * (over_z - wait_z);
-  a.head<7>() = expertMove(target, e0.angle() * e0.axis(), 0.4, gripOn(kPegRadius), 0.6, 0);
+  a.head<7>() = expertMove(target, e0.angle() * e0.axis(), 0.4, gripOn(0, 2 * kPegRadius), 0.6, 0);
   return a;
 }
 

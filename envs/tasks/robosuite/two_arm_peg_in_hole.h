@@ -1,5 +1,6 @@
 #pragma once
-// robosuite/panda-two-arm-peg-in-hole: robosuite's TwoArmPegInHole, two Pandas facing each other
+// robosuite/panda-two-arm-peg-in-hole and robosuite/jaco-two-arm-peg-in-hole: robosuite's
+// TwoArmPegInHole, two Pandas or two Jacos facing each other
 // ("opposed"), the peg welded into arm 0's hand and the plate with the square hole into arm 1's
 // from the start; align the peg with the hole's axis and push it through. Success (robosuite's):
 // the hole's centre within 0.06 m of the peg's axis, -0.12 <= t <= 0.14 m along it from the peg's
@@ -11,9 +12,10 @@
 
 namespace mb {
 
-class PandaTwoArmPegInHoleTask : public RoboSuiteTask {
+class TwoArmPegInHoleTask : public RoboSuiteTask {
  public:
-  PandaTwoArmPegInHoleTask();
+  /// The task built with two arms of `robot` (id robosuite/NAME-two-arm-peg-in-hole).
+  explicit TwoArmPegInHoleTask(RoboSuiteRobot robot);
   Eigen::VectorXd expertAction() override;
 
  protected:
@@ -36,10 +38,14 @@ class PandaTwoArmPegInHoleTask : public RoboSuiteTask {
   /// robosuite's hole centre: 0.01 m off the geometric centre along the plate's -x (it takes
   /// 0.1 where the hole's centre is at 0.11 of its plate frame).
   Eigen::Vector3d holeCentre() const { return plate() * Eigen::Vector3d(-0.01, 0, 0); }
+  /// Gripper effort that puts arm `arm`'s pads `width` (m) apart: its fingers on the welded object.
+  double gripOn(int arm, double width) const;
   int peg_link_ = -1, plate_link_ = -1;
+  RoboSuiteRobot robot_;
   /// The expert's goal of the hole arm: grasp frame pose (world) with the plate level, its hole's
-  /// centre at kHoleGoal.
+  /// centre at hole_goal_.
   Eigen::Isometry3d hole_arm_goal_;
+  Eigen::Vector3d hole_goal_;  ///< m, world: where the expert brings the hole's centre
   /// The peg arm's grasp orientation (world) at its home: the peg pointing straight down.
   Eigen::Matrix3d peg_arm_rotation_;
 };
