@@ -263,6 +263,11 @@ TEST(RobotDescription, JacoHasThreeFingersOneGripperCommandAndAGapTable) {
   while (d.gap[i].first < opening) ++i;
   const double t = (opening - d.gap[i - 1].first) / (d.gap[i].first - d.gap[i - 1].first);
   EXPECT_NEAR(robot.gripperGap(world), d.gap[i - 1].second + t * (d.gap[i].second - d.gap[i - 1].second), 1e-12);
+  // effortForGap reads the table backwards: commanding that effort puts every finger back at 0.65.
+  const double e = robot.effortForGap(robot.gripperGap(world));
+  robot.commandGripper(world, e);
+  for (int f = 0; f < 3; ++f) EXPECT_NEAR(world.actuatorTarget(robot.body(), robot.fingerActuator(f)), 0.65, 1e-9);
+  EXPECT_EQ(robot.effortForGap(1.0), -1.0);  // wider than the open hand: fully open
   // A gap table must have two rows at least, with openings increasing.
   const auto error = [](const std::string& name, const std::string& gap) {
     const std::string path = writeDescription(name, "urdf: x.urdf\ngrasp_frame: tcp\nhand:\n  root: g\n  fingers: []\n  gap: " + gap + "\n");
