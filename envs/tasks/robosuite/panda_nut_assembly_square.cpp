@@ -12,7 +12,7 @@ namespace mb {
 namespace {
 // Not registered (no TaskRegistration): the expert succeeds on 160 of 200 held-out seeds and on 10
 // of 100 with DART noise 0.1, too few for the upper bound's 25 noisy demonstrations
-// (docs/robosuite.md). To measure it, register it here as panda_lift.cpp does.
+// (docs/robosuite.md). To measure it, register it here as lift.cpp does.
 
 // robosuite's PegsArena: the table's top at z 0.82 (not the other tasks' 0.8), the square peg
 // (peg1) a box of half size (0.016, 0.016, 0.1) centred at (0.23, 0.1, 0.85): its top at 0.95.
