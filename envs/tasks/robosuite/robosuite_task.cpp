@@ -80,9 +80,6 @@ std::vector<RoboSuiteArm> opposedArms(RoboSuiteRobot robot) {
   return arms;
 }
 
-RoboSuiteTask::RoboSuiteTask(const std::string& id, int horizon)
-    : RoboSuiteTask(id, horizon, RoboSuiteArena::Table, {pandaAtTable()}) {}
-
 RoboSuiteTask::RoboSuiteTask(const std::string& id, int horizon, RoboSuiteArena arena,
                              const std::vector<RoboSuiteArm>& arms) {
   info_.id = id;

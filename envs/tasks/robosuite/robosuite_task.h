@@ -47,8 +47,6 @@ std::vector<RoboSuiteArm> opposedPandas();
 
 class RoboSuiteTask : public Task {
  protected:
-  /// Builds the table arena and pandaAtTable() into building_.
-  RoboSuiteTask(const std::string& id, int horizon);
   /// Builds `arena`, then `arms` in action order (each with an OSC_POSE controller) into building_.
   RoboSuiteTask(const std::string& id, int horizon, RoboSuiteArena arena, const std::vector<RoboSuiteArm>& arms);
   void finalizeRoboSuite(std::vector<Camera> cameras);
