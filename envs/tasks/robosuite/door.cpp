@@ -20,12 +20,7 @@ const Eigen::Vector3d kTableOffset(-0.2, -0.35, 0.8);
 Camera doorAgentView() {
   // robosuite's Door camera override: pos (0.5986, 0, 1.5904), looking along (-0.778, 0, -0.628)
   // (38.9 degrees down); fovy MuJoCo's 45 degrees.
-  Camera c;
-  c.name = "agentview";
-  c.eye = Eigen::Vector3d(0.5986, 0.0, 1.5904);
-  c.target = c.eye + 0.9 * Eigen::Vector3d(-0.778, 0.0, -0.628);
-  c.fovy_deg = 45;
-  return c;
+  return roboSuiteAgentView(Eigen::Vector3d(0.5986, 0.0, 1.5904), Eigen::Vector3d(-0.778, 0.0, -0.628), 0.9);
 }
 }  // namespace
 

@@ -48,12 +48,7 @@ RoboSuiteArm pandaAtBins() {
 Camera binsAgentView() {
   // robosuite's bins arena: agentview pos (1.0, 0, 1.75), quat wxyz (0.653, 0.271, 0.271, 0.653),
   // which looks along (-0.708, 0, -0.706) (44.9 degrees down); fovy MuJoCo's 45 degrees.
-  Camera c;
-  c.name = "agentview";
-  c.eye = Eigen::Vector3d(1.0, 0.0, 1.75);
-  c.target = c.eye + 1.0 * Eigen::Vector3d(-0.708, 0.0, -0.706);
-  c.fovy_deg = 45;
-  return c;
+  return roboSuiteAgentView(Eigen::Vector3d(1.0, 0.0, 1.75), Eigen::Vector3d(-0.708, 0.0, -0.706), 1.0);
 }
 }  // namespace
 

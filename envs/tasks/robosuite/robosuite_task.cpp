@@ -8,27 +8,26 @@
 
 namespace mb {
 
-Camera roboSuiteAgentView() {
-  // robosuite's table arena: pos (0.5, 0, 1.35), quat wxyz (0.653, 0.271, 0.271, 0.653), which
-  // looks along (-0.708, 0, -0.706) (44.9 degrees down, no roll) at the table centre; fovy unset,
-  // so MuJoCo's 45 degrees (docs/validity.md, "Cameras").
+Camera roboSuiteAgentView(const Eigen::Vector3d& eye, const Eigen::Vector3d& direction, double distance) {
   Camera c;
   c.name = "agentview";
-  c.eye = Eigen::Vector3d(0.5, 0.0, 1.35);
-  c.target = c.eye + 0.78 * Eigen::Vector3d(-0.708, 0.0, -0.706);  // (-0.052, 0, 0.799): the table top
+  c.eye = eye;
+  c.target = eye + distance * direction;
   c.fovy_deg = 45;
   return c;
 }
 
+Camera roboSuiteAgentView() {
+  // robosuite's table arena: pos (0.5, 0, 1.35), quat wxyz (0.653, 0.271, 0.271, 0.653), which
+  // looks along (-0.708, 0, -0.706) (44.9 degrees down, no roll) at the table centre; fovy unset,
+  // so MuJoCo's 45 degrees (docs/validity.md, "Cameras"). Target (-0.052, 0, 0.799): the table top.
+  return roboSuiteAgentView(Eigen::Vector3d(0.5, 0.0, 1.35), Eigen::Vector3d(-0.708, 0.0, -0.706), 0.78);
+}
+
 Camera roboSuiteTwoArmAgentView() {
   // two_arm_peg_in_hole.py's override: pos (1.0666, 0, 2.0563), quat wxyz (0.653, 0.271, 0.271,
-  // 0.653), the table arena's direction.
-  Camera c;
-  c.name = "agentview";
-  c.eye = Eigen::Vector3d(1.0666, 0.0, 2.0563);
-  c.target = c.eye + 1.5 * Eigen::Vector3d(-0.708, 0.0, -0.706);  // (0.004, 0, 0.997): between the hands
-  c.fovy_deg = 45;
-  return c;
+  // 0.653), the table arena's direction. Target (0.004, 0, 0.997): between the hands.
+  return roboSuiteAgentView(Eigen::Vector3d(1.0666, 0.0, 2.0563), Eigen::Vector3d(-0.708, 0.0, -0.706), 1.5);
 }
 
 namespace {

@@ -72,6 +72,10 @@ class RoboSuiteTask : public Task {
   std::shared_ptr<Scene> building_;
 };
 
+/// A camera named 'agentview' at `eye` (world frame, m) looking along the unit vector `direction`
+/// at the point `distance` m along it, with MuJoCo's default fovy of 45 degrees, as robosuite's
+/// arenas and task overrides place theirs.
+Camera roboSuiteAgentView(const Eigen::Vector3d& eye, const Eigen::Vector3d& direction, double distance);
 /// RoboSuite's 'agentview' style camera: in front of the table, facing the robot (world frame).
 Camera roboSuiteAgentView();
 /// The two-arm tasks' agentview (robosuite's TwoArmPegInHole override): pos (1.0666, 0, 2.0563),
